@@ -12,14 +12,17 @@
 namespace impact::dem {
 namespace {
 
-// Runs until the kinetic energy per sphere is below the threshold (checked
-// every 500 steps) or the stage's time limit; returns the time it took.
+// Runs until the translational kinetic energy per sphere (grains and piston)
+// is below the threshold (checked every 500 steps) or the stage's time limit;
+// returns the time it took. Rotation is left out: drag acts on translation
+// only, so a caged rattler keeps its spin for ever and a criterion counting
+// it is never met (the paper-size preparation ran every stage to its limit).
 double settle(Simulation& sim, const ColumnSpec& spec, double max_time) {
   const double start = sim.time();
   const double n = static_cast<double>(std::max<std::size_t>(sim.spheres().size(), 1));
   while (sim.time() - start < max_time) {
     sim.run(500);
-    const double ke = (sim.kinetic_energy().total() + sim.piston_kinetic_energy()) / n;
+    const double ke = (sim.kinetic_energy().translational + sim.piston_kinetic_energy()) / n;
     if (ke < spec.settled_energy && sim.time() - start > 0.01) break;
   }
   return sim.time() - start;

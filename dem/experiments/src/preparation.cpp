@@ -192,8 +192,13 @@ std::vector<PreparedSample> prepare_samples(const PreparationSpec& spec, const s
     relaxed.zero_velocities();  // the rattlers' spins and the last slow motions
     relaxed.set_drag(spec.run.drag);
     relaxed.set_restitution(spec.run.contact.restitution);
+    // The wait runs at the preparation's time step for this pressure (the
+    // paper's 2e-6 / 1e-6 s, which resolve its contacts), not the run's
+    // 2e-7 s: nothing moves in it but residual creep, and it costs a tenth.
+    const double relax_step = time_step_for(target);
+    relaxed.set_time_step(relax_step);
+    relaxed.run(static_cast<std::int64_t>(std::llround(spec.relax_time / relax_step)));
     relaxed.set_time_step(spec.run.time_step);
-    relaxed.run(static_cast<std::int64_t>(std::llround(spec.relax_time / spec.run.time_step)));
     const std::string path = sample_path(dir, target);
     save_checkpoint(relaxed, path + ".writing");
     write_settling(path + ".writing", read_settling(chain_path(dir, target)));

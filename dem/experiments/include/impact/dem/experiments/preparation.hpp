@@ -23,9 +23,11 @@
 // reached, settling at each, and the settled state at each target is kept;
 // a target above the column's weight (50 kPa > ~37 kPa for the paper's
 // column) is reached by raising the force directly. Each kept state is then
-// relaxed for `relax_time` at the run parameters (restitution 0.5, dt
-// 2e-7 s, no drag) - the paper's 0.5 s between settling and the wave - and
-// saved as an engine checkpoint (sample_<P>Pa.h5) that experiments start
+// relaxed for `relax_time` at the run parameters (restitution 0.5, run
+// friction, no drag) - the paper's 0.5 s between settling and the wave -
+// at the preparation's time step for that pressure (2e-6 or 1e-6 s; the
+// run's 2e-7 s would cost ten times more for a state that does not move),
+// and saved as an engine checkpoint (sample_<P>Pa.h5) that experiments start
 // from; before the relaxation every sphere's velocity and spin are set to
 // zero (what is left is rattlers' spin, which no drag removes). The
 // packing's filling fraction and height are reported for each.
