@@ -2,6 +2,10 @@
 // 2022 on this project's engine (dem/experiments/): prepare samples, run one
 // experiment, analyze runs, calibrate the estimator from them, or run a
 // whole sweep. docs/dem-reproduction.md describes the study.
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -16,6 +20,8 @@
 #include "impact/dem/experiments/sweep.hpp"
 #include "impact/scaling/calibration.hpp"
 #include "impact/support/error.hpp"
+
+extern char** environ;
 
 namespace impact::app {
 
@@ -265,14 +271,62 @@ void setup_calibrate(CLI::App& parent) {
 struct SweepCommandOptions {
   std::string file;
   ex::SweepOptions sweep;
+  int jobs = 1;
 };
 
+// Starts `jobs` worker processes of this executable on the sweep (claim
+// files share the runs out; sweep.hpp) and waits for them all.
+void run_sweep_workers(const SweepCommandOptions& options) {
+  std::vector<std::string> args{"impact",
+                                "dem",
+                                "sweep",
+                                options.file,
+                                "--worker",
+                                "--threads",
+                                std::to_string(options.sweep.threads)};
+  if (options.sweep.max_runs > 0) {
+    args.push_back("--max-runs");
+    args.push_back(std::to_string(options.sweep.max_runs));
+  }
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  std::vector<pid_t> workers;
+  for (int j = 0; j < options.jobs; ++j) {
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ);
+    if (error != 0)
+      throw InputError("cannot start a sweep worker: " + std::string(strerror(error)));
+    workers.push_back(pid);
+  }
+  int failed = 0;
+  for (const pid_t pid : workers) {
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+  }
+  if (failed > 0) {
+    throw InputError(std::to_string(failed) + " of " + std::to_string(options.jobs) +
+                     " sweep workers failed (their messages are above); rerun to resume");
+  }
+}
+
 void run_sweep_command(const SweepCommandOptions& options) {
+  if (options.jobs < 1)
+    throw InputError("--jobs must be at least 1, got " + describe(options.jobs));
   const ex::Sweep sweep = ex::load_sweep(options.file);
   Provenance provenance = dem_provenance();
   provenance.inputs.emplace_back("sweep", options.file);
-  const std::size_t done = ex::run_sweep(sweep, options.sweep, provenance, std::cerr);
-  std::cout << done << " runs done\n";
+  if (options.jobs == 1 || options.sweep.dry_run || options.sweep.worker) {
+    const std::size_t done = ex::run_sweep(sweep, options.sweep, provenance, std::cerr);
+    if (!options.sweep.worker) std::cout << done << " runs done\n";
+    return;
+  }
+  // The preparation is one chain: done here, before the workers start.
+  ex::prepare_sweep_samples(sweep, options.sweep.threads, provenance, std::cerr);
+  const std::size_t stale = ex::clear_claims(sweep);
+  if (stale > 0) std::cerr << "removed " << stale << " claims left by an interrupted sweep\n";
+  run_sweep_workers(options);
+  ex::write_sweep_outputs(sweep, provenance, std::cerr);
 }
 
 void setup_sweep(CLI::App& parent) {
@@ -285,8 +339,15 @@ void setup_sweep(CLI::App& parent) {
       ->add_option("file", options->file, "Sweep TOML file (e.g. data/dem/sanchez2022_sweep.toml)")
       ->required();
   command->add_option("--threads", options->sweep.threads, "OpenMP threads per run (0: default)");
+  command
+      ->add_option("--jobs", options->jobs,
+                   "Runs in parallel, one worker process each (use with --threads 1)")
+      ->capture_default_str();
   command->add_flag("--dry-run", options->sweep.dry_run, "List what would run");
-  command->add_option("--max-runs", options->sweep.max_runs, "Stop after this many runs");
+  command->add_option("--max-runs", options->sweep.max_runs,
+                      "Stop after this many runs (per worker with --jobs)");
+  command->add_flag("--worker", options->sweep.worker,
+                    "Internal: one of --jobs' processes (claims runs; no summary)");
   command->callback([options]() { run_sweep_command(*options); });
 }
 

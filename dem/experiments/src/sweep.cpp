@@ -1,8 +1,13 @@
 #include "impact/dem/experiments/sweep.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
@@ -268,64 +273,55 @@ std::string run_path(const Sweep& sweep, const SweepRun& run) {
   return (std::filesystem::path(sweep.runs_dir) / (run.spec.id + ".h5")).string();
 }
 
-std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Provenance& provenance,
-                      std::ostream& log) {
-  std::vector<const SweepRun*> todo;
-  for (const SweepRun& run : sweep.runs) {
-    if (!is_complete_run(run_path(sweep, run))) todo.push_back(&run);
-  }
-  bool samples_missing = false;
-  for (const double p : sweep.preparation.pressures) {
-    if (!std::filesystem::is_regular_file(sample_path(sweep.samples_dir, p)))
-      samples_missing = true;
-  }
-  log << sweep.id << ": " << sweep.runs.size() << " runs, " << sweep.runs.size() - todo.size()
-      << " done, " << todo.size() << " to run; samples "
-      << (samples_missing ? "to prepare" : "prepared") << " in " << sweep.samples_dir << "\n";
-  if (options.dry_run) {
-    for (const SweepRun* run : todo) log << "  would run " << run->spec.id << "\n";
-    return 0;
-  }
-  if (samples_missing) {
-    PreparationSpec prep = sweep.preparation;
-    prep.run.threads = options.threads;
-    prepare_samples(prep, sweep.samples_dir, provenance, [&](const std::string& line) {
-      log << "prepare: " << line << "\n" << std::flush;
-    });
-  }
-  // Remaining simulated steps, for the sweep's ETA.
-  auto steps_of = [](const SweepRun& run) { return run.spec.duration / run.spec.time_step; };
-  double steps_left = 0.0;
-  for (const SweepRun* run : todo) steps_left += steps_of(*run);
-  std::size_t done = 0;
-  const std::size_t limit =
-      options.max_runs > 0 ? std::min(options.max_runs, todo.size()) : todo.size();
-  for (std::size_t r = 0; r < limit; ++r) {
-    const SweepRun& run = *todo[r];
-    ExperimentSpec spec = run.spec;
-    spec.threads = options.threads;
-    const auto began = std::chrono::steady_clock::now();
-    std::ostringstream label;
-    label << "[" << r + 1 << "/" << todo.size() << "] " << spec.id;
-    run_experiment(sample_path(sweep.samples_dir, run.pressure), spec, run_path(sweep, run),
-                   provenance, [&](const Progress& p) {
-                     const double sweep_eta =
-                         p.eta_seconds + (steps_left - steps_of(run)) / p.steps_per_second;
-                     log << "\r" << label.str() << "  t = " << std::fixed << std::setprecision(4)
-                         << p.simulated << "/" << p.duration << " s  " << std::setprecision(0)
-                         << p.steps_per_second << " steps/s  ETA run "
-                         << duration_text(p.eta_seconds) << ", sweep " << duration_text(sweep_eta)
-                         << "   " << std::defaultfloat << std::flush;
-                   });
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    log << "\r" << label.str() << "  done in " << duration_text(wall) << " ("
-        << std::setprecision(0) << std::fixed << steps_of(run) / wall << " steps/s)"
-        << std::defaultfloat << std::setprecision(6) << "                              \n";
-    steps_left -= steps_of(run);
-    ++done;
-  }
+namespace {
 
+std::string claim_path(const Sweep& sweep, const SweepRun& run) {
+  return run_path(sweep, run) + ".claim";
+}
+
+// Creates the run's claim file if no one has; true if this process now owns
+// the run.
+bool claim_run(const Sweep& sweep, const SweepRun& run) {
+  std::filesystem::create_directories(sweep.runs_dir);
+  const std::string path = claim_path(sweep, run);
+  const int fd = ::open(path.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST) return false;
+    throw InputError("cannot create the claim file " + path + ": " + std::strerror(errno));
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  const bool written = ::write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
+  ::close(fd);
+  if (!written) throw InputError("cannot write the claim file " + path);
+  return true;
+}
+
+}  // namespace
+
+bool prepare_sweep_samples(const Sweep& sweep, int threads, const Provenance& provenance,
+                           std::ostream& log) {
+  bool missing = false;
+  for (const double p : sweep.preparation.pressures) {
+    if (!std::filesystem::is_regular_file(sample_path(sweep.samples_dir, p))) missing = true;
+  }
+  if (!missing) return false;
+  PreparationSpec prep = sweep.preparation;
+  prep.run.threads = threads;
+  prepare_samples(prep, sweep.samples_dir, provenance, [&](const std::string& line) {
+    log << "prepare: " << line << "\n" << std::flush;
+  });
+  return true;
+}
+
+std::size_t clear_claims(const Sweep& sweep) {
+  std::size_t removed = 0;
+  for (const SweepRun& run : sweep.runs) {
+    if (std::filesystem::remove(claim_path(sweep, run))) ++removed;
+  }
+  return removed;
+}
+
+void write_sweep_outputs(const Sweep& sweep, const Provenance& provenance, std::ostream& log) {
   std::vector<RunSummary> rows;
   for (const SweepRun& run : sweep.runs) {
     const std::string file = run_path(sweep, run);
@@ -345,6 +341,77 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
                                to_calibration(fit_study(rows, calibration), calibration));
     log << "wrote " << sweep.calibration_path << "\n";
   }
+}
+
+std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Provenance& provenance,
+                      std::ostream& log) {
+  std::vector<const SweepRun*> todo;
+  for (const SweepRun& run : sweep.runs) {
+    if (!is_complete_run(run_path(sweep, run))) todo.push_back(&run);
+  }
+  bool samples_missing = false;
+  for (const double p : sweep.preparation.pressures) {
+    if (!std::filesystem::is_regular_file(sample_path(sweep.samples_dir, p)))
+      samples_missing = true;
+  }
+  const std::string who = options.worker ? "worker " + std::to_string(::getpid()) + ": " : "";
+  log << who << sweep.id << ": " << sweep.runs.size() << " runs, "
+      << sweep.runs.size() - todo.size() << " done, " << todo.size() << " to run; samples "
+      << (samples_missing ? "to prepare" : "prepared") << " in " << sweep.samples_dir << "\n";
+  if (options.dry_run) {
+    for (const SweepRun* run : todo) log << "  would run " << run->spec.id << "\n";
+    return 0;
+  }
+  if (samples_missing && options.worker) {
+    throw InputError("a sweep worker needs the samples prepared first (missing in " +
+                     sweep.samples_dir + ")");
+  }
+  prepare_sweep_samples(sweep, options.threads, provenance, log);
+  // Remaining simulated steps, for the sweep's ETA.
+  auto steps_of = [](const SweepRun& run) { return run.spec.duration / run.spec.time_step; };
+  double steps_left = 0.0;
+  for (const SweepRun* run : todo) steps_left += steps_of(*run);
+  std::size_t done = 0;
+  const std::size_t limit = options.max_runs > 0 ? options.max_runs : todo.size();
+  for (std::size_t r = 0; r < todo.size() && done < limit; ++r) {
+    const SweepRun& run = *todo[r];
+    // A run another worker has finished (and unclaimed) since the list was
+    // made is complete by the time its claim is gone: check after claiming.
+    if (options.worker && (!claim_run(sweep, run) || is_complete_run(run_path(sweep, run)))) {
+      steps_left -= steps_of(run);
+      continue;
+    }
+    ExperimentSpec spec = run.spec;
+    spec.threads = options.threads;
+    const auto began = std::chrono::steady_clock::now();
+    auto last_line = began;
+    std::ostringstream label;
+    label << who << "[" << r + 1 << "/" << todo.size() << "] " << spec.id;
+    run_experiment(sample_path(sweep.samples_dir, run.pressure), spec, run_path(sweep, run),
+                   provenance, [&](const Progress& p) {
+                     const auto now = std::chrono::steady_clock::now();
+                     if (options.worker && now - last_line < std::chrono::minutes(1)) return;
+                     last_line = now;
+                     // A worker's ETA is its share's upper bound: other workers take some.
+                     const double sweep_eta =
+                         p.eta_seconds + (steps_left - steps_of(run)) / p.steps_per_second;
+                     log << (options.worker ? "" : "\r") << label.str() << "  t = " << std::fixed
+                         << std::setprecision(4) << p.simulated << "/" << p.duration << " s  "
+                         << std::setprecision(0) << p.steps_per_second << " steps/s  ETA run "
+                         << duration_text(p.eta_seconds) << ", sweep " << duration_text(sweep_eta)
+                         << (options.worker ? "\n" : "   ") << std::defaultfloat << std::flush;
+                   });
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    log << (options.worker ? "" : "\r") << label.str() << "  done in " << duration_text(wall)
+        << " (" << std::setprecision(0) << std::fixed << steps_of(run) / wall << " steps/s)"
+        << std::defaultfloat << std::setprecision(6)
+        << (options.worker ? "\n" : "                              \n") << std::flush;
+    if (options.worker) std::filesystem::remove(claim_path(sweep, run));
+    steps_left -= steps_of(run);
+    ++done;
+  }
+  if (options.write_outputs && !options.worker) write_sweep_outputs(sweep, provenance, log);
   return done;
 }
 

@@ -21,12 +21,15 @@
 #include <unistd.h>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "impact/dem/checkpoint.hpp"
 #include "impact/dem/experiments/calibration_writer.hpp"
 #include "impact/dem/experiments/experiment.hpp"
 #include "impact/dem/experiments/preparation.hpp"
 #include "impact/dem/experiments/summary.hpp"
+#include "impact/dem/experiments/sweep.hpp"
 #include "impact/scaling/calibration.hpp"
 
 namespace impact::dem::experiments {
@@ -200,6 +203,41 @@ void check_resume(const std::string* dir_) {
   }
 }
 
+// Sweep workers share runs through claim files: a run another worker has
+// claimed is left to it, a run that is complete is not redone, and
+// clear_claims removes what an interrupted sweep left.
+void check_sweep_workers(const std::string* dir_) {
+  Sweep sweep;
+  sweep.id = "workers";
+  sweep.samples_dir = *dir_;
+  sweep.runs_dir = *dir_ + "/workers";
+  sweep.preparation.pressures = {kLow, kHigh};
+  for (const char* id : {"a", "b"}) {
+    SweepRun run;
+    run.pressure = kLow;
+    run.spec.id = id;
+    run.spec.kind = ExperimentKind::kCompression;
+    run.spec.piston_speed = 0.1;
+    run.spec.duration = 0.002;
+    run.spec.time_step = 1e-5;
+    sweep.runs.push_back(run);
+  }
+  std::filesystem::create_directories(sweep.runs_dir);
+  std::ofstream(run_path(sweep, sweep.runs[0]) + ".claim") << "another worker\n";
+  SweepOptions worker;
+  worker.worker = true;
+  worker.threads = 1;
+  std::ostringstream log;
+  EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 1u) << log.str();
+  EXPECT_FALSE(std::filesystem::exists(run_path(sweep, sweep.runs[0])));
+  EXPECT_TRUE(is_complete_run(run_path(sweep, sweep.runs[1])));
+  EXPECT_FALSE(std::filesystem::exists(run_path(sweep, sweep.runs[1]) + ".claim"));
+  EXPECT_EQ(clear_claims(sweep), 1u);
+  EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 1u) << log.str();
+  EXPECT_TRUE(is_complete_run(run_path(sweep, sweep.runs[0])));
+  EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 0u) << log.str();
+}
+
 // One test, so that the column is prepared once per process (CTest runs
 // every test in its own process).
 TEST_F(ReducedColumn, PrepareCompressPulseAnalyzeCalibrateResume) {
@@ -225,6 +263,10 @@ TEST_F(ReducedColumn, PrepareCompressPulseAnalyzeCalibrateResume) {
   {
     SCOPED_TRACE("resume");
     check_resume(dir_);
+  }
+  {
+    SCOPED_TRACE("sweep workers");
+    check_sweep_workers(dir_);
   }
 }
 

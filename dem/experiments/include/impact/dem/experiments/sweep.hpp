@@ -30,10 +30,21 @@
 // continues where it stopped; then it writes the summary CSV
 // (summary.hpp) and, if the runs allow every fit, the calibration
 // (calibration_writer.hpp). Runs go one after another, each on `threads`
-// OpenMP threads (the engine's threads within a run; see
-// docs/dem-reproduction.md for why rather than runs in parallel). A progress
-// line (run, simulated time, steps per second, ETA of the run and of the
-// sweep) is redrawn on stderr.
+// OpenMP threads (the engine's threads within a run). A progress line (run,
+// simulated time, steps per second, ETA of the run and of the sweep) is
+// redrawn on stderr.
+//
+// Runs in parallel: several worker processes (`impact dem sweep --jobs N`
+// starts them) share the list through claim files: a worker runs a run only
+// after creating <run>.h5.claim exclusively (O_CREAT | O_EXCL), so each run
+// is done by one worker, the next free worker takes the next run (the runs'
+// lengths differ by 2x), and a run's result does not depend on which worker
+// did it (the engine is deterministic). Workers print a progress line per
+// minute instead of redrawing one, and leave the summary to the parent.
+// Claims left by an interrupted sweep are removed by clear_claims before
+// workers start. Separate processes rather than threads: the HDF5 library
+// Debian ships is not thread-safe, and one-thread processes lose nothing to
+// barriers when the other core is busy (docs/dem-reproduction.md).
 #pragma once
 
 #include <functional>
@@ -69,14 +80,28 @@ Sweep load_sweep(const std::string& path);
 PreparationSpec load_preparation(const std::string& path);
 
 struct SweepOptions {
-  int threads = 0;           // OpenMP threads per run (0: default)
-  bool dry_run = false;      // list what would run, run nothing
-  std::size_t max_runs = 0;  // stop after this many runs (0: all)
+  int threads = 0;            // OpenMP threads per run (0: default)
+  bool dry_run = false;       // list what would run, run nothing
+  std::size_t max_runs = 0;   // stop after this many runs (0: all)
+  bool worker = false;        // claim runs (see above); no summary, line-per-minute progress
+  bool write_outputs = true;  // write the summary and calibration at the end
 };
 
 // Returns the number of runs done by this call.
 std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Provenance& provenance,
                       std::ostream& log);
+
+// Prepares the samples if any is missing (what run_sweep does first);
+// returns whether it had to.
+bool prepare_sweep_samples(const Sweep& sweep, int threads, const Provenance& provenance,
+                           std::ostream& log);
+
+// Removes the claim files of the sweep's runs; returns how many there were.
+std::size_t clear_claims(const Sweep& sweep);
+
+// The summary CSV of every complete run and, once all are complete, the
+// calibration (what run_sweep does last).
+void write_sweep_outputs(const Sweep& sweep, const Provenance& provenance, std::ostream& log);
 
 // Output file of a run.
 std::string run_path(const Sweep& sweep, const SweepRun& run);
