@@ -10,8 +10,11 @@ add_library(impact_dem
   src/column.cpp)
 target_include_directories(impact_dem PUBLIC include)
 # sqrt of a negative number never happens in the force loop; without errno
-# the compiler emits a bare sqrtsd.
-target_compile_options(impact_dem PRIVATE -fno-math-errno)
+# the compiler emits a bare sqrtsd (and can vectorise it). No fused
+# multiply-adds: the force loop is compiled for several SIMD widths
+# (simulation.cpp), and FMA contraction would make trajectories depend on
+# which one the machine runs.
+target_compile_options(impact_dem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 target_link_libraries(impact_dem
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX impact_support
   PRIVATE GSL::gsl hdf5::hdf5_cpp $<TARGET_NAME_IF_EXISTS:hdf5::hdf5> ${HDF5_LIBRARIES})

@@ -263,13 +263,105 @@ void Simulation::update_candidates() {
 // ---------------------------------------------------------------------------
 // Forces
 
-// All pairs (an orphaned omp for: called inside a parallel region). The
-// array pointers are hoisted into restrict-qualified locals so that the
-// loop body is one straight inline block.
+namespace {
+
+// One block of closed pair contacts in structure-of-arrays form, gathered
+// from the pair and sphere arrays so that the contact law runs over
+// contiguous lanes (pair_block_forces) and the results are scattered back
+// afterwards.
+constexpr std::size_t kBlock = 64;
+struct PairBlock {
+  // in: separation (i minus j), its square, the radii and their sum
+  double dx[kBlock], dy[kBlock], dz[kBlock], d2[kBlock], sum_r[kBlock], ri[kBlock], rj[kBlock];
+  // in: v_i - v_j, the spins, the pair constants (kn, A)
+  double dvx[kBlock], dvy[kBlock], dvz[kBlock];
+  double wix[kBlock], wiy[kBlock], wiz[kBlock], wjx[kBlock], wjy[kBlock], wjz[kBlock];
+  double kn[kBlock], damping[kBlock];
+  // in and out: the tangential spring
+  double sx[kBlock], sy[kBlock], sz[kBlock];
+  // out: force on i, n x f_t, half the overlap
+  double fx[kBlock], fy[kBlock], fz[kBlock], cx[kBlock], cy[kBlock], cz[kBlock], h[kBlock];
+};
+
+// The contact law over the m lanes of a block. The lanes are independent and
+// contact_force is branch-free, so this loop is vectorised; it is compiled
+// for AVX-512, AVX2 and baseline x86-64 and the loader picks the best the
+// machine has (target_clones). None of the clones contracts a * b + c into
+// a fused multiply-add (no "fma" target), so every clone rounds exactly as
+// the scalar code does and results do not depend on the machine's SIMD width.
 template <bool kTsuji>
+inline void pair_block_body(PairBlock& b, std::size_t m, double kt_ratio, double mu,
+                            double spring_dt) {
+#pragma omp simd
+  for (std::size_t k = 0; k < m; ++k) {
+    const double d = std::sqrt(b.d2[k]);
+    const double inv_d = 1.0 / d;
+    const double overlap = b.sum_r[k] - d;
+    const double sqrt_xi = std::sqrt(overlap);
+    const double nx = b.dx[k] * inv_d, ny = b.dy[k] * inv_d, nz = b.dz[k] * inv_d;
+    const double h = 0.5 * overlap;
+    // Contact point at a_i = r_i - xi/2 from i and a_j = r_j - xi/2 from j.
+    const double ai = b.ri[k] - h, aj = b.rj[k] - h;
+    const double wx = ai * b.wix[k] + aj * b.wjx[k];
+    const double wy = ai * b.wiy[k] + aj * b.wjy[k];
+    const double wz = ai * b.wiz[k] + aj * b.wjz[k];
+    // v_rel = v_i - v_j - (a_i w_i + a_j w_j) x n
+    const double vx = b.dvx[k] - (wy * nz - wz * ny);
+    const double vy = b.dvy[k] - (wz * nx - wx * nz);
+    const double vz = b.dvz[k] - (wx * ny - wy * nx);
+    const ContactForce cf =
+        contact_force<kTsuji>(nx, ny, nz, overlap, sqrt_xi, vx, vy, vz, b.kn[k], b.damping[k],
+                              kt_ratio, mu, spring_dt, b.sx[k], b.sy[k], b.sz[k]);
+    b.fx[k] = cf.fn * nx + cf.ftx;
+    b.fy[k] = cf.fn * ny + cf.fty;
+    b.fz[k] = cf.fn * nz + cf.ftz;
+    // n x f_t: torque on i is -a_i (n x f_t), on j -a_j (n x f_t)
+    b.cx[k] = ny * cf.ftz - nz * cf.fty;
+    b.cy[k] = nz * cf.ftx - nx * cf.ftz;
+    b.cz[k] = nx * cf.fty - ny * cf.ftx;
+    b.h[k] = h;
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define IMPACT_DEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IMPACT_DEM_SIMD_CLONES
+#endif
+
+IMPACT_DEM_SIMD_CLONES
+void pair_block_forces_hertz(PairBlock& b, std::size_t m, double kt_ratio, double mu,
+                             double spring_dt) {
+  pair_block_body<false>(b, m, kt_ratio, mu, spring_dt);
+}
+
+IMPACT_DEM_SIMD_CLONES
+void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, double mu,
+                             double spring_dt) {
+  pair_block_body<true>(b, m, kt_ratio, mu, spring_dt);
+}
+
+}  // namespace
+
+// All pairs (an orphaned omp for: called inside a parallel region), in
+// blocks of kBlock pairs: distances and the open/closed test; a gather of
+// the closed ones into a PairBlock; the contact law over the block's lanes;
+// a scatter of the results. The array pointers are hoisted into
+// restrict-qualified locals so that each pass is one straight inline loop.
+//
+// kSumPerSphere (one thread only): the scatter also adds each pair's force
+// and torques to its two spheres' sums (s.force, s.torque, zeroed first),
+// instead of sphere_forces gathering them from the pair results. Pairs are
+// visited in ascending order, so each sphere's sum is taken in the same
+// order, with the same operations, as sphere_forces' gather over the
+// sphere's pairs: the trajectories are bitwise the same (the 1- versus
+// 2-thread determinism test checks it), and a second pass over the
+// results is saved.
+template <bool kTsuji, bool kSumPerSphere>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
   PairArrays& pairs = list_.pairs();
-  const Spheres& s = system_.spheres;
+  Spheres& s = system_.spheres;
   const std::size_t n_pairs = pairs.size();
   const std::int32_t* __restrict pi = pairs.i.data();
   const std::int32_t* __restrict pj = pairs.j.data();
@@ -286,18 +378,18 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   const double* __restrict radius = s.radius.data();
   const double kt_ratio = params_.contact.tangential_stiffness_ratio;
   const double mu = params_.contact.friction;
-  // Blocks of kBlock pairs in three passes: distances and the open/closed
-  // test; the square roots and divisions of the closed ones (independent
-  // iterations, which the compiler vectorises); then the contact law. This
-  // keeps the long sqrt/div latency chains of one pair from serialising
-  // the loop.
-  constexpr std::size_t kBlock = 64;
+  double* __restrict force_sum = s.force.data()->data();
+  double* __restrict torque_sum = s.torque.data()->data();
+  if (kSumPerSphere) {
+    std::fill(force_sum, force_sum + 3 * s.size(), 0.0);
+    std::fill(torque_sum, torque_sum + 3 * s.size(), 0.0);
+  }
   const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
 #pragma omp for schedule(static)
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    const std::size_t begin = b * kBlock, end = std::min(n_pairs, begin + kBlock);
+  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+    const std::size_t begin = blk * kBlock, end = std::min(n_pairs, begin + kBlock);
     std::size_t which[kBlock];
-    double ddx[kBlock], ddy[kBlock], ddz[kBlock], dd2[kBlock], dsum[kBlock];
+    PairBlock b;
     std::size_t m = 0;
     for (std::size_t p = begin; p < end; ++p) {
       const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
@@ -316,47 +408,69 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
         continue;
       }
       which[m] = p;
-      ddx[m] = dx;
-      ddy[m] = dy;
-      ddz[m] = dz;
-      dd2[m] = d2;
-      dsum[m] = sum_r;
+      b.dx[m] = dx;
+      b.dy[m] = dy;
+      b.dz[m] = dz;
+      b.d2[m] = d2;
+      b.sum_r[m] = sum_r;
       ++m;
-    }
-    double inv_d[kBlock], overlap[kBlock], sqrt_xi[kBlock];
-    for (std::size_t k = 0; k < m; ++k) {
-      const double d = std::sqrt(dd2[k]);
-      inv_d[k] = 1.0 / d;
-      overlap[k] = dsum[k] - d;
-      sqrt_xi[k] = std::sqrt(overlap[k]);
     }
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t p = which[k];
       const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
-      const double nx = ddx[k] * inv_d[k], ny = ddy[k] * inv_d[k], nz = ddz[k] * inv_d[k];
-      const double h = 0.5 * overlap[k];
-      // Contact point at a_i = r_i - xi/2 from i and a_j = r_j - xi/2 from j.
-      const double ai = radius[i] - h, aj = radius[j] - h;
-      const double wx = ai * w[3 * i] + aj * w[3 * j];
-      const double wy = ai * w[3 * i + 1] + aj * w[3 * j + 1];
-      const double wz = ai * w[3 * i + 2] + aj * w[3 * j + 2];
-      // v_rel = v_i - v_j - (a_i w_i + a_j w_j) x n
-      const double vx = v[3 * i] - v[3 * j] - (wy * nz - wz * ny);
-      const double vy = v[3 * i + 1] - v[3 * j + 1] - (wz * nx - wx * nz);
-      const double vz = v[3 * i + 2] - v[3 * j + 2] - (wx * ny - wy * nx);
-      const ContactForce cf = contact_force<kTsuji>(nx, ny, nz, overlap[k], sqrt_xi[k], vx, vy, vz,
-                                                    kn[p], damping_scale * damping_base[p],
-                                                    kt_ratio, mu, spring_dt, springs + 3 * p);
-      PairResult& out = results[p];
+      b.ri[k] = radius[i];
+      b.rj[k] = radius[j];
+      b.dvx[k] = v[3 * i] - v[3 * j];
+      b.dvy[k] = v[3 * i + 1] - v[3 * j + 1];
+      b.dvz[k] = v[3 * i + 2] - v[3 * j + 2];
+      b.wix[k] = w[3 * i];
+      b.wiy[k] = w[3 * i + 1];
+      b.wiz[k] = w[3 * i + 2];
+      b.wjx[k] = w[3 * j];
+      b.wjy[k] = w[3 * j + 1];
+      b.wjz[k] = w[3 * j + 2];
+      b.kn[k] = kn[p];
+      b.damping[k] = damping_scale * damping_base[p];
+      b.sx[k] = springs[3 * p];
+      b.sy[k] = springs[3 * p + 1];
+      b.sz[k] = springs[3 * p + 2];
+    }
+    if (kTsuji) {
+      pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
+    } else {
+      pair_block_forces_hertz(b, m, kt_ratio, mu, spring_dt);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t p = which[k];
+      springs[3 * p] = b.sx[k];
+      springs[3 * p + 1] = b.sy[k];
+      springs[3 * p + 2] = b.sz[k];
       touching[p] = 1;
-      out.force[0] = cf.fn * nx + cf.ftx;
-      out.force[1] = cf.fn * ny + cf.fty;
-      out.force[2] = cf.fn * nz + cf.ftz;
-      // n x f_t: torque on i is -a_i (n x f_t), on j -a_j (n x f_t)
-      out.cross[0] = ny * cf.ftz - nz * cf.fty;
-      out.cross[1] = nz * cf.ftx - nx * cf.ftz;
-      out.cross[2] = nx * cf.fty - ny * cf.ftx;
-      out.half_overlap = h;
+      PairResult& out = results[p];
+      out.force[0] = b.fx[k];
+      out.force[1] = b.fy[k];
+      out.force[2] = b.fz[k];
+      out.cross[0] = b.cx[k];
+      out.cross[1] = b.cy[k];
+      out.cross[2] = b.cz[k];
+      out.half_overlap = b.h[k];
+      if (kSumPerSphere) {
+        const std::size_t i = static_cast<std::size_t>(pi[p]);
+        const std::size_t j = static_cast<std::size_t>(pj[p]);
+        force_sum[3 * i] += b.fx[k];
+        force_sum[3 * i + 1] += b.fy[k];
+        force_sum[3 * i + 2] += b.fz[k];
+        force_sum[3 * j] -= b.fx[k];
+        force_sum[3 * j + 1] -= b.fy[k];
+        force_sum[3 * j + 2] -= b.fz[k];
+        const double arm_i = radius[i] - b.h[k], arm_j = radius[j] - b.h[k];
+        torque_sum[3 * i] -= arm_i * b.cx[k];
+        torque_sum[3 * i + 1] -= arm_i * b.cy[k];
+        torque_sum[3 * i + 2] -= arm_i * b.cz[k];
+        torque_sum[3 * j] -= arm_j * b.cx[k];
+        torque_sum[3 * j + 1] -= arm_j * b.cy[k];
+        torque_sum[3 * j + 2] -= arm_j * b.cz[k];
+      }
     }
   }
 }
@@ -384,9 +498,9 @@ double wall_contact(const Vec3& x, const Vec3& v, const Vec3& w, double r, doubl
   const double vx = v.x() + a * side * w.z();
   const double vy = v.y() - plane_velocity;
   const double vz = v.z() - a * side * w.x();
-  const ContactForce cf =
-      contact_force<kTsuji>(0.0, side, 0.0, overlap, std::sqrt(overlap), vx, vy, vz, kn, damping,
-                            cp.tangential_stiffness_ratio, cp.friction, spring_dt, spring.data());
+  const ContactForce cf = contact_force<kTsuji>(
+      0.0, side, 0.0, overlap, std::sqrt(overlap), vx, vy, vz, kn, damping,
+      cp.tangential_stiffness_ratio, cp.friction, spring_dt, spring.x(), spring.y(), spring.z());
   force = Vec3(cf.ftx, cf.fn * side + cf.fty, cf.ftz);
   // torque = -a n x f_t, n x f_t = (s f_tz, 0, -s f_tx)
   torque.x() -= a * side * cf.ftz;
@@ -421,8 +535,10 @@ void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_sca
 }
 
 // All spheres (an orphaned omp for): the sum of each sphere's pair forces in
-// ascending pair order, its wall contacts, body forces, and the second kick.
-void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick) {
+// ascending pair order (unless pair_forces has summed them already), its
+// wall contacts, body forces, and the second kick.
+void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick,
+                               bool pairs_summed) {
   Spheres& s = system_.spheres;
   const std::size_t n = s.size();
   const PairResult* __restrict results = list_.pairs().result.data();
@@ -439,7 +555,11 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
   for (std::size_t i = 0; i < n; ++i) {
     const double r = radius[i];
     double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+    if (pairs_summed) {
+      fx = s.force[i].x(), fy = s.force[i].y(), fz = s.force[i].z();
+      tx = s.torque[i].x(), ty = s.torque[i].y(), tz = s.torque[i].z();
+    }
+    for (std::int32_t k = pairs_summed ? offsets[i + 1] : offsets[i]; k < offsets[i + 1]; ++k) {
       const std::int32_t e = entries[k];
       if (!touching[e >> 1]) continue;  // apart: contributes nothing
       const PairResult& res = results[e >> 1];
@@ -488,12 +608,21 @@ void Simulation::piston_forces_and_kick(bool kick) {
 // bind to it).
 void Simulation::force_loops(double spring_dt, bool kick) {
   const double scale = model_.damping_scale();
+  const bool sum_per_sphere = threads_ == 1;
   if (model_.tsuji()) {
-    pair_forces<true>(spring_dt, scale);
+    if (sum_per_sphere) {
+      pair_forces<true, true>(spring_dt, scale);
+    } else {
+      pair_forces<true, false>(spring_dt, scale);
+    }
   } else {
-    pair_forces<false>(spring_dt, scale);
+    if (sum_per_sphere) {
+      pair_forces<false, true>(spring_dt, scale);
+    } else {
+      pair_forces<false, false>(spring_dt, scale);
+    }
   }
-  sphere_forces(spring_dt, scale, kick);
+  sphere_forces(spring_dt, scale, kick, sum_per_sphere);
 }
 
 void Simulation::evaluate_forces(double spring_dt, bool kick) {

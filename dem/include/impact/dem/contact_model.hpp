@@ -141,62 +141,58 @@ struct ContactForce {
 // body 1, xi > 0 the overlap and sqrt_xi its square root (computed by the
 // caller, which can batch it), (vx, vy, vz) the velocity of body 1's contact
 // point relative to body 2's, kn and damping (= A) the pair constants,
-// spring[3] the tangential elongation (updated in place). Inline and
-// allocation-free: this is the hot loop.
+// (sx, sy, sz) the tangential elongation (updated in place). Inline and
+// allocation-free: this is the hot loop. Every branch is written as a
+// select between values computed on both sides (with harmless operands on
+// the side not taken), so that the pair loop can evaluate several contacts
+// in one SIMD register (simulation.cpp) with the same rounding as one.
 template <bool kTsujiDamping>
 inline ContactForce contact_force(double nx, double ny, double nz, double xi, double sqrt_xi,
                                   double vx, double vy, double vz, double kn, double damping,
-                                  double kt_ratio, double mu, double dt, double* spring) {
+                                  double kt_ratio, double mu, double dt, double& spring_x,
+                                  double& spring_y, double& spring_z) {
   // Hertz spring: f_e = k_n xi^(3/2)
   const double f_elastic = kn * xi * sqrt_xi;
   // Dashpot: f_d = gamma_n xi_dot, xi_dot = -(v_rel . n)
   const double vn = vx * nx + vy * ny + vz * nz;
   const double gamma = kTsujiDamping ? damping * std::sqrt(sqrt_xi) : damping * sqrt_xi;
   // f_n = max(0, f_e + f_d): the normal force never attracts
-  double fn = f_elastic - gamma * vn;
-  if (fn < 0.0) fn = 0.0;
+  const double fn_raw = f_elastic - gamma * vn;
+  const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
 
   // Tangential spring: rotate the old elongation into the tangent plane,
   // keeping its length, then add v_t dt.
-  double sx = spring[0], sy = spring[1], sz = spring[2];
+  double sx = spring_x, sy = spring_y, sz = spring_z;
   const double s2_old = sx * sx + sy * sy + sz * sz;
-  if (s2_old > 0.0) {
-    const double sn = sx * nx + sy * ny + sz * nz;
-    sx -= sn * nx;
-    sy -= sn * ny;
-    sz -= sn * nz;
-    // Restore the length: |s_new|^2 = |s|^2 (1 - eps), eps = (s.n)^2 / |s|^2.
-    // A step turns the normal by a tiny angle, so eps is usually ~1e-12 and
-    // 1 / sqrt(1 - eps) = 1 + eps/2 + 3 eps^2/8 + O(eps^3) is exact to
-    // rounding; larger turns take the square root.
-    const double eps = sn * sn / s2_old;
-    const double scale = eps < 1e-5  ? 1.0 + eps * (0.5 + 0.375 * eps)
-                         : eps < 1.0 ? 1.0 / std::sqrt(1.0 - eps)
-                                     : 0.0;
-    sx *= scale;
-    sy *= scale;
-    sz *= scale;
-  }
-  sx += (vx - vn * nx) * dt;
-  sy += (vy - vn * ny) * dt;
-  sz += (vz - vn * nz) * dt;
-  // f_t = -k_t s, k_t = kappa k_n sqrt(xi); Coulomb: |f_t| <= mu f_n
+  const double sn = sx * nx + sy * ny + sz * nz;
+  // Restore the length: |s_new|^2 = |s|^2 (1 - eps), eps = (s.n)^2 / |s|^2
+  // (0 for a new spring, whose projection is zero anyway). A step turns the
+  // normal by a tiny angle, so eps is usually ~1e-12 and 1 / sqrt(1 - eps)
+  // = 1 + eps/2 + 3 eps^2/8 + O(eps^3) is exact to rounding; larger turns
+  // take the square root; a spring along n (eps = 1) is dropped.
+  const double eps = s2_old > 0.0 ? sn * sn / (s2_old > 0.0 ? s2_old : 1.0) : 0.0;
+  const double one_minus_eps = 1.0 - eps;
+  const double root_scale = 1.0 / std::sqrt(one_minus_eps > 0.0 ? one_minus_eps : 1.0);
+  const double scale = eps < 1e-5 ? 1.0 + eps * (0.5 + 0.375 * eps) : eps < 1.0 ? root_scale : 0.0;
+  sx = (sx - sn * nx) * scale + (vx - vn * nx) * dt;
+  sy = (sy - sn * ny) * scale + (vy - vn * ny) * dt;
+  sz = (sz - sn * nz) * scale + (vz - vn * nz) * dt;
+  // f_t = -k_t s, k_t = kappa k_n sqrt(xi); Coulomb: |f_t| <= mu f_n, by
+  // shortening s to the cone (to zero when f_n = 0).
   const double kt = kt_ratio * kn * sqrt_xi;
   const double ft_max = mu * fn;
   const double s2 = sx * sx + sy * sy + sz * sz;
-  if (kt * kt * s2 > ft_max * ft_max) {
-    if (ft_max > 0.0) {
-      const double shrink = ft_max / (kt * std::sqrt(s2));
-      sx *= shrink;
-      sy *= shrink;
-      sz *= shrink;
-    } else {
-      sx = sy = sz = 0.0;
-    }
-  }
-  spring[0] = sx;
-  spring[1] = sy;
-  spring[2] = sz;
+  const bool sliding = kt * kt * s2 > ft_max * ft_max;
+  const double ks = kt * std::sqrt(s2);
+  const double cone = ft_max > 0.0 ? ft_max / (ks > 0.0 ? ks : 1.0) : 0.0;
+  const double shrink = sliding ? cone : 1.0;
+  const bool drop = sliding && !(ft_max > 0.0);
+  sx = drop ? 0.0 : sx * shrink;
+  sy = drop ? 0.0 : sy * shrink;
+  sz = drop ? 0.0 : sz * shrink;
+  spring_x = sx;
+  spring_y = sy;
+  spring_z = sz;
   return {fn, -kt * sx, -kt * sy, -kt * sz};
 }
 

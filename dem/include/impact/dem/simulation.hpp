@@ -139,12 +139,12 @@ class Simulation {
   void update_candidates();
   void evaluate_forces(double spring_dt, bool kick);
   void force_loops(double spring_dt, bool kick);
-  template <bool kTsuji>
+  template <bool kTsuji, bool kSumPerSphere>
   void pair_forces(double spring_dt, double damping_scale);
   template <bool kTsuji>
   void wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
                    Vec3& torque);
-  void sphere_forces(double spring_dt, double damping_scale, bool kick);
+  void sphere_forces(double spring_dt, double damping_scale, bool kick, bool pairs_summed);
   void piston_forces_and_kick(bool kick);
   Piston& controlled_piston(double value, const char* what);
 
