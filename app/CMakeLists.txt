@@ -11,4 +11,7 @@ target_link_libraries(impact PRIVATE impact_missions impact_scaling impact_suppo
 if(TARGET impact_dem_experiments)
   target_link_libraries(impact PRIVATE impact_dem_experiments)
 endif()
+if(TARGET impact_dem_lammps)
+  target_link_libraries(impact PRIVATE impact_dem_lammps)
+endif()
 set_target_properties(impact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

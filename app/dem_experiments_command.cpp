@@ -13,6 +13,7 @@
 
 #include "command_registry.hpp"
 #include "commands.hpp"
+#include "dem_lammps.hpp"
 #include "impact/dem/experiments/calibration_writer.hpp"
 #include "impact/dem/experiments/experiment.hpp"
 #include "impact/dem/experiments/preparation.hpp"
@@ -272,6 +273,7 @@ struct SweepCommandOptions {
   std::string file;
   ex::SweepOptions sweep;
   int jobs = 1;
+  LammpsSweepCommandOptions lammps;  // --engine lammps, --slurm DIR (dem_lammps_command.cpp)
 };
 
 // Starts `jobs` worker processes of this executable on the sweep (claim
@@ -316,6 +318,7 @@ void run_sweep_command(const SweepCommandOptions& options) {
   const ex::Sweep sweep = ex::load_sweep(options.file);
   Provenance provenance = dem_provenance();
   provenance.inputs.emplace_back("sweep", options.file);
+  if (run_sweep_elsewhere(options.file, options.sweep, options.lammps, provenance)) return;
   if (options.jobs == 1 || options.sweep.dry_run || options.sweep.worker) {
     const std::size_t done = ex::run_sweep(sweep, options.sweep, provenance, std::cerr);
     if (!options.sweep.worker) std::cout << done << " runs done\n";
@@ -348,6 +351,7 @@ void setup_sweep(CLI::App& parent) {
                       "Stop after this many runs (per worker with --jobs)");
   command->add_flag("--worker", options->sweep.worker,
                     "Internal: one of --jobs' processes (claims runs; no summary)");
+  add_lammps_sweep_options(*command, options->lammps);
   command->callback([options]() { run_sweep_command(*options); });
 }
 
@@ -362,6 +366,7 @@ void setup_dem(CLI::App& app) {
   setup_analyze(*dem);
   setup_calibrate(*dem);
   setup_sweep(*dem);
+  setup_dem_lammps(*dem);
 }
 
 }  // namespace
