@@ -20,8 +20,6 @@ void PairArrays::resize(std::size_t n) {
 void NeighborList::clear() {
   pairs_.resize(0);
   previous_.resize(0);
-  offsets_.clear();
-  entries_.clear();
 }
 
 namespace {
@@ -42,8 +40,6 @@ void NeighborList::build(const std::vector<Vec3>& reference, const std::vector<d
   const auto n = static_cast<std::int32_t>(reference.size());
   std::swap(pairs_, previous_);
   pairs_.resize(0);
-  offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
-  entries_.clear();
   if (n == 0) return;
 
   const double r_max = *std::max_element(radius.begin(), radius.end());
@@ -137,21 +133,6 @@ void NeighborList::build(const std::vector<Vec3>& reference, const std::vector<d
       pairs_.result[p] = previous_.result[q];
       pairs_.touching[p] = previous_.touching[q];
     }
-  }
-
-  // Per-sphere index of pairs, in ascending pair order.
-  for (std::size_t p = 0; p < m; ++p) {
-    ++offsets_[pairs_.i[p] + 1];
-    ++offsets_[pairs_.j[p] + 1];
-  }
-  for (std::int32_t s = 0; s < n; ++s) offsets_[s + 1] += offsets_[s];
-  entries_.resize(2 * m);
-  std::vector<std::int32_t>& fill = scratch_;
-  fill.assign(offsets_.begin(), offsets_.end() - 1);
-  for (std::size_t p = 0; p < m; ++p) {
-    const auto pp = static_cast<std::int32_t>(p);
-    entries_[fill[pairs_.i[p]]++] = 2 * pp;
-    entries_[fill[pairs_.j[p]]++] = 2 * pp + 1;
   }
 }
 

@@ -206,6 +206,10 @@ void Simulation::update_sphere_constants() {
     piston_damping_base_[i] =
         model_.damping_base(effective_mass(s.mass[i], piston_mass), wall_kn_[i]);
   }
+  for (int group = 0; group < kForceGroups; ++group) {
+    group_force_[group].assign(3 * n, 0.0);
+    group_torque_[group].assign(3 * n, 0.0);
+  }
   bottom_spring_.resize(n, Vec3::Zero());
   piston_spring_.resize(n, Vec3::Zero());
   bottom_force_.resize(n, Vec3::Zero());
@@ -347,18 +351,14 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 // All pairs (an orphaned omp for: called inside a parallel region), in
 // blocks of kBlock pairs: distances and the open/closed test; a gather of
 // the closed ones into a PairBlock; the contact law over the block's lanes;
-// a scatter of the results. The array pointers are hoisted into
-// restrict-qualified locals so that each pass is one straight inline loop.
-//
-// kSumPerSphere (one thread only): the scatter also adds each pair's force
-// and torques to its two spheres' sums (s.force, s.torque, zeroed first),
-// instead of sphere_forces gathering them from the pair results. Pairs are
-// visited in ascending order, so each sphere's sum is taken in the same
-// order, with the same operations, as sphere_forces' gather over the
-// sphere's pairs: the trajectories are bitwise the same (the 1- versus
-// 2-thread determinism test checks it), and a second pass over the
-// results is saved.
-template <bool kTsuji, bool kSumPerSphere>
+// a scatter of the results, which also adds each pair's force and torques to
+// its two spheres' sums. The blocks are split into kForceGroups fixed ranges
+// of consecutive blocks, one per thread, each with its own sums (zeroed
+// first), so that no two threads add into one sum and each sum is taken in
+// ascending pair order whatever the number of threads. The array pointers
+// are hoisted into restrict-qualified locals so that each pass is one
+// straight inline loop.
+template <bool kTsuji>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
   PairArrays& pairs = list_.pairs();
   Spheres& s = system_.spheres;
@@ -378,83 +378,84 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   const double* __restrict radius = s.radius.data();
   const double kt_ratio = params_.contact.tangential_stiffness_ratio;
   const double mu = params_.contact.friction;
-  double* __restrict force_sum = s.force.data()->data();
-  double* __restrict torque_sum = s.torque.data()->data();
-  if (kSumPerSphere) {
+  const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
+#pragma omp for schedule(static, 1)
+  for (int group = 0; group < kForceGroups; ++group) {
+    double* __restrict force_sum = group_force_[group].data();
+    double* __restrict torque_sum = group_torque_[group].data();
     std::fill(force_sum, force_sum + 3 * s.size(), 0.0);
     std::fill(torque_sum, torque_sum + 3 * s.size(), 0.0);
-  }
-  const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
-#pragma omp for schedule(static)
-  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
-    const std::size_t begin = blk * kBlock, end = std::min(n_pairs, begin + kBlock);
-    std::size_t which[kBlock];
-    PairBlock b;
-    std::size_t m = 0;
-    for (std::size_t p = begin; p < end; ++p) {
-      const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
-      const double dx = x[3 * i] - x[3 * j] + shift_x[p];
-      const double dy = x[3 * i + 1] - x[3 * j + 1];
-      const double dz = x[3 * i + 2] - x[3 * j + 2] + shift_z[p];
-      const double sum_r = radius[i] + radius[j];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= sum_r * sum_r) {
-        if (touching[p]) {  // the contact just opened: forget it
-          touching[p] = 0;
-          results[p] = PairResult{};
-          double* spring = springs + 3 * p;
-          spring[0] = spring[1] = spring[2] = 0.0;
+    const std::size_t first = n_blocks * group / kForceGroups;
+    const std::size_t last = n_blocks * (group + 1) / kForceGroups;
+    for (std::size_t blk = first; blk < last; ++blk) {
+      const std::size_t begin = blk * kBlock, end = std::min(n_pairs, begin + kBlock);
+      std::size_t which[kBlock];
+      PairBlock b;
+      std::size_t m = 0;
+      for (std::size_t p = begin; p < end; ++p) {
+        const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
+        const double dx = x[3 * i] - x[3 * j] + shift_x[p];
+        const double dy = x[3 * i + 1] - x[3 * j + 1];
+        const double dz = x[3 * i + 2] - x[3 * j + 2] + shift_z[p];
+        const double sum_r = radius[i] + radius[j];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 >= sum_r * sum_r) {
+          if (touching[p]) {  // the contact just opened: forget it
+            touching[p] = 0;
+            results[p] = PairResult{};
+            double* spring = springs + 3 * p;
+            spring[0] = spring[1] = spring[2] = 0.0;
+          }
+          continue;
         }
-        continue;
+        which[m] = p;
+        b.dx[m] = dx;
+        b.dy[m] = dy;
+        b.dz[m] = dz;
+        b.d2[m] = d2;
+        b.sum_r[m] = sum_r;
+        ++m;
       }
-      which[m] = p;
-      b.dx[m] = dx;
-      b.dy[m] = dy;
-      b.dz[m] = dz;
-      b.d2[m] = d2;
-      b.sum_r[m] = sum_r;
-      ++m;
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t p = which[k];
-      const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
-      b.ri[k] = radius[i];
-      b.rj[k] = radius[j];
-      b.dvx[k] = v[3 * i] - v[3 * j];
-      b.dvy[k] = v[3 * i + 1] - v[3 * j + 1];
-      b.dvz[k] = v[3 * i + 2] - v[3 * j + 2];
-      b.wix[k] = w[3 * i];
-      b.wiy[k] = w[3 * i + 1];
-      b.wiz[k] = w[3 * i + 2];
-      b.wjx[k] = w[3 * j];
-      b.wjy[k] = w[3 * j + 1];
-      b.wjz[k] = w[3 * j + 2];
-      b.kn[k] = kn[p];
-      b.damping[k] = damping_scale * damping_base[p];
-      b.sx[k] = springs[3 * p];
-      b.sy[k] = springs[3 * p + 1];
-      b.sz[k] = springs[3 * p + 2];
-    }
-    if (kTsuji) {
-      pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
-    } else {
-      pair_block_forces_hertz(b, m, kt_ratio, mu, spring_dt);
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t p = which[k];
-      springs[3 * p] = b.sx[k];
-      springs[3 * p + 1] = b.sy[k];
-      springs[3 * p + 2] = b.sz[k];
-      touching[p] = 1;
-      PairResult& out = results[p];
-      out.force[0] = b.fx[k];
-      out.force[1] = b.fy[k];
-      out.force[2] = b.fz[k];
-      out.cross[0] = b.cx[k];
-      out.cross[1] = b.cy[k];
-      out.cross[2] = b.cz[k];
-      out.half_overlap = b.h[k];
-      if (kSumPerSphere) {
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t p = which[k];
+        const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
+        b.ri[k] = radius[i];
+        b.rj[k] = radius[j];
+        b.dvx[k] = v[3 * i] - v[3 * j];
+        b.dvy[k] = v[3 * i + 1] - v[3 * j + 1];
+        b.dvz[k] = v[3 * i + 2] - v[3 * j + 2];
+        b.wix[k] = w[3 * i];
+        b.wiy[k] = w[3 * i + 1];
+        b.wiz[k] = w[3 * i + 2];
+        b.wjx[k] = w[3 * j];
+        b.wjy[k] = w[3 * j + 1];
+        b.wjz[k] = w[3 * j + 2];
+        b.kn[k] = kn[p];
+        b.damping[k] = damping_scale * damping_base[p];
+        b.sx[k] = springs[3 * p];
+        b.sy[k] = springs[3 * p + 1];
+        b.sz[k] = springs[3 * p + 2];
+      }
+      if (kTsuji) {
+        pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
+      } else {
+        pair_block_forces_hertz(b, m, kt_ratio, mu, spring_dt);
+      }
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t p = which[k];
+        springs[3 * p] = b.sx[k];
+        springs[3 * p + 1] = b.sy[k];
+        springs[3 * p + 2] = b.sz[k];
+        touching[p] = 1;
+        PairResult& out = results[p];
+        out.force[0] = b.fx[k];
+        out.force[1] = b.fy[k];
+        out.force[2] = b.fz[k];
+        out.cross[0] = b.cx[k];
+        out.cross[1] = b.cy[k];
+        out.cross[2] = b.cz[k];
+        out.half_overlap = b.h[k];
+        // +f on i, -f on j; torque -a (n x f_t) on both, a = r - xi/2
         const std::size_t i = static_cast<std::size_t>(pi[p]);
         const std::size_t j = static_cast<std::size_t>(pj[p]);
         force_sum[3 * i] += b.fx[k];
@@ -534,18 +535,12 @@ void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_sca
   }
 }
 
-// All spheres (an orphaned omp for): the sum of each sphere's pair forces in
-// ascending pair order (unless pair_forces has summed them already), its
-// wall contacts, body forces, and the second kick.
-void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick,
-                               bool pairs_summed) {
+// All spheres (an orphaned omp for): each sphere's pair-force sums of the
+// kForceGroups ranges added in range order, its wall contacts, body forces,
+// and the second kick.
+void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick) {
   Spheres& s = system_.spheres;
   const std::size_t n = s.size();
-  const PairResult* __restrict results = list_.pairs().result.data();
-  const std::uint8_t* __restrict touching = list_.pairs().touching.data();
-  const std::int32_t* __restrict offsets = list_.offsets().data();
-  const std::int32_t* __restrict entries = list_.entries().data();
-  const double* __restrict radius = s.radius.data();
   const std::uint8_t* __restrict near_wall = near_wall_.data();
   const bool tsuji = model_.tsuji();
   const Vec3 gravity = params_.gravity;
@@ -553,25 +548,16 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
   const double half_dt = 0.5 * params_.time_step;
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = radius[i];
     double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    if (pairs_summed) {
-      fx = s.force[i].x(), fy = s.force[i].y(), fz = s.force[i].z();
-      tx = s.torque[i].x(), ty = s.torque[i].y(), tz = s.torque[i].z();
-    }
-    for (std::int32_t k = pairs_summed ? offsets[i + 1] : offsets[i]; k < offsets[i + 1]; ++k) {
-      const std::int32_t e = entries[k];
-      if (!touching[e >> 1]) continue;  // apart: contributes nothing
-      const PairResult& res = results[e >> 1];
-      // +f on the pair's i, -f on its j
-      const double sign = (e & 1) ? -1.0 : 1.0;
-      fx += sign * res.force[0];
-      fy += sign * res.force[1];
-      fz += sign * res.force[2];
-      const double arm = r - res.half_overlap;
-      tx -= arm * res.cross[0];
-      ty -= arm * res.cross[1];
-      tz -= arm * res.cross[2];
+    for (int group = 0; group < kForceGroups; ++group) {
+      const double* f = group_force_[group].data() + 3 * i;
+      const double* t = group_torque_[group].data() + 3 * i;
+      fx += f[0];
+      fy += f[1];
+      fz += f[2];
+      tx += t[0];
+      ty += t[1];
+      tz += t[2];
     }
     Vec3 force(fx, fy, fz), torque(tx, ty, tz);
     if (near_wall[i]) {
@@ -608,21 +594,12 @@ void Simulation::piston_forces_and_kick(bool kick) {
 // bind to it).
 void Simulation::force_loops(double spring_dt, bool kick) {
   const double scale = model_.damping_scale();
-  const bool sum_per_sphere = threads_ == 1;
   if (model_.tsuji()) {
-    if (sum_per_sphere) {
-      pair_forces<true, true>(spring_dt, scale);
-    } else {
-      pair_forces<true, false>(spring_dt, scale);
-    }
+    pair_forces<true>(spring_dt, scale);
   } else {
-    if (sum_per_sphere) {
-      pair_forces<false, true>(spring_dt, scale);
-    } else {
-      pair_forces<false, false>(spring_dt, scale);
-    }
+    pair_forces<false>(spring_dt, scale);
   }
-  sphere_forces(spring_dt, scale, kick, sum_per_sphere);
+  sphere_forces(spring_dt, scale, kick);
 }
 
 void Simulation::evaluate_forces(double spring_dt, bool kick) {

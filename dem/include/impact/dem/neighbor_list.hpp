@@ -13,9 +13,8 @@
 // The list also owns each pair's contact history (the tangential spring of
 // contact_model.hpp) and its last force. On a rebuild the new list is
 // sorted by (i, j) and the history is carried over by key, so springs
-// survive rebuilds and periodic wraps. The pair order and a per-sphere index
-// of the pairs it belongs to (in ascending pair order) make the force
-// summation order independent of the number of threads.
+// survive rebuilds and periodic wraps. The fixed pair order makes the force
+// summation order independent of the number of threads (simulation.hpp).
 #pragma once
 
 #include <cstdint>
@@ -26,8 +25,8 @@
 
 namespace impact::dem {
 
-// What the force loop writes for one pair and the per-sphere sum reads: one
-// 64-byte cache line.
+// What the force loop writes for one pair (for the stress measurement and
+// the checkpoint): one 64-byte cache line.
 struct alignas(64) PairResult {
   double force[3];      // contact force on i, zero when apart
   double cross[3];      // n x f_t, for the torques
@@ -65,17 +64,11 @@ class NeighborList {
   PairArrays& pairs() { return pairs_; }
   const PairArrays& pairs() const { return pairs_; }
 
-  // Pairs of sphere s: entries [offsets[s], offsets[s+1]) of `entries`, each
-  // 2 * pair + (1 if s is the pair's j else 0), in ascending pair order.
-  const std::vector<std::int32_t>& offsets() const { return offsets_; }
-  const std::vector<std::int32_t>& entries() const { return entries_; }
-
   std::int64_t builds() const { return builds_; }
 
  private:
   PairArrays pairs_;
   PairArrays previous_;
-  std::vector<std::int32_t> offsets_, entries_;
   // scratch for the cell grid, reused across builds
   std::vector<std::int32_t> cell_start_, cell_items_, sphere_cell_, scratch_;
   std::int64_t builds_ = 0;

@@ -7,15 +7,19 @@
 //   2. rebuild the Verlet list if any sphere, or the piston, has moved more
 //      than half the skin since the last build (positions are then wrapped
 //      into the periodic box);
-//   3. contact forces of every listed pair, in parallel, each into its own
-//      slot of the pair arrays;
-//   4. per sphere, in parallel: the sum of its pair forces in ascending pair
-//      order, its bottom-wall and piston contacts, gravity and the Stokes-
-//      like drag -c v, then the second half kick;
+//   3. contact forces of every listed pair, each into its own slot of the
+//      pair arrays and added to its two spheres' sums; the pairs are split
+//      into kForceGroups fixed ranges, each with its own sums, summed in
+//      ascending pair order (one thread per range);
+//   4. per sphere, in parallel: the range sums added in range order, its
+//      bottom-wall and piston contacts, gravity and the Stokes-like drag
+//      -c v, then the second half kick;
 //   5. the piston's contact force, summed over the spheres near it in index
 //      order, and its second half kick.
-// No floating-point sum crosses threads, so trajectories are bitwise the
-// same for any number of OpenMP threads.
+// Every floating-point sum is taken in an order fixed by the pair list and
+// kForceGroups, never by the threads, so trajectories are bitwise the same
+// for any number of OpenMP threads. The pair loop uses at most kForceGroups
+// threads.
 //
 // Bad input (non-positive radius, density, modulus or time step; Poisson
 // ratio outside (-1, 0.5); initial overlaps beyond a tolerance; a time step
@@ -33,6 +37,11 @@
 #include "impact/dem/system.hpp"
 
 namespace impact::dem {
+
+// Pair ranges with their own per-sphere force sums (step 3 above): the most
+// threads the pair loop can use. Fixed, because the grouping is part of the
+// summation order and so of the trajectory.
+inline constexpr int kForceGroups = 2;
 
 struct SimulationParams {
   Material material;
@@ -139,12 +148,12 @@ class Simulation {
   void update_candidates();
   void evaluate_forces(double spring_dt, bool kick);
   void force_loops(double spring_dt, bool kick);
-  template <bool kTsuji, bool kSumPerSphere>
+  template <bool kTsuji>
   void pair_forces(double spring_dt, double damping_scale);
   template <bool kTsuji>
   void wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
                    Vec3& torque);
-  void sphere_forces(double spring_dt, double damping_scale, bool kick, bool pairs_summed);
+  void sphere_forces(double spring_dt, double damping_scale, bool kick);
   void piston_forces_and_kick(bool kick);
   Piston& controlled_piston(double value, const char* what);
 
@@ -155,6 +164,8 @@ class Simulation {
   int threads_ = 1;
   bool forces_stale_ = true;
 
+  // per-sphere pair force and torque sums of each pair range (3 per sphere)
+  std::vector<double> group_force_[kForceGroups], group_torque_[kForceGroups];
   // per-sphere constants
   std::vector<double> inv_mass_, inv_inertia_, wall_kn_, bottom_damping_base_, piston_damping_base_;
   // reference positions of the last build
