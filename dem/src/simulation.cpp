@@ -353,8 +353,8 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 // the closed ones into a PairBlock; the contact law over the block's lanes;
 // a scatter of the results, which also adds each pair's force and torques to
 // its two spheres' sums. The blocks are split into kForceGroups fixed ranges
-// of consecutive blocks, one per thread, each with its own sums (zeroed
-// first), so that no two threads add into one sum and each sum is taken in
+// of consecutive blocks, one per thread, each with its own sums (left zero
+// by the previous sphere_forces), so that no two threads add into one sum and each sum is taken in
 // ascending pair order whatever the number of threads. The array pointers
 // are hoisted into restrict-qualified locals so that each pass is one
 // straight inline loop.
@@ -381,10 +381,9 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
 #pragma omp for schedule(static, 1)
   for (int group = 0; group < kForceGroups; ++group) {
+    // Zero on entry: sphere_forces clears each sum as it reads it.
     double* __restrict force_sum = group_force_[group].data();
     double* __restrict torque_sum = group_torque_[group].data();
-    std::fill(force_sum, force_sum + 3 * s.size(), 0.0);
-    std::fill(torque_sum, torque_sum + 3 * s.size(), 0.0);
     const std::size_t first = n_blocks * group / kForceGroups;
     const std::size_t last = n_blocks * (group + 1) / kForceGroups;
     for (std::size_t blk = first; blk < last; ++blk) {
@@ -549,15 +548,17 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+    // Read and clear (for the next pair loop, while the line is in cache).
     for (int group = 0; group < kForceGroups; ++group) {
-      const double* f = group_force_[group].data() + 3 * i;
-      const double* t = group_torque_[group].data() + 3 * i;
+      double* f = group_force_[group].data() + 3 * i;
+      double* t = group_torque_[group].data() + 3 * i;
       fx += f[0];
       fy += f[1];
       fz += f[2];
       tx += t[0];
       ty += t[1];
       tz += t[2];
+      f[0] = f[1] = f[2] = t[0] = t[1] = t[2] = 0.0;
     }
     Vec3 force(fx, fy, fz), torque(tx, ty, tz);
     if (near_wall[i]) {
