@@ -1,6 +1,8 @@
 #include "impact/dem/experiments/calibration_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "impact/support/error.hpp"
@@ -93,6 +95,16 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
   fits.induced_pressure = fit_power_law(vc, pi);
   const bool at_pressure = u_at.size() >= 2;
   fits.peak_law_pulses = at_pressure ? u_at.size() : u_all.size();
+  // U_p is a distance over an arrival time read at the sampling interval, so
+  // pulses of similar energy can give the same value; a power law through
+  // equal values has exponent 0, which the estimator cannot invert.
+  const std::vector<double>& u_used = at_pressure ? u_at : u_all;
+  require(std::adjacent_find(u_used.begin(), u_used.end(), std::not_equal_to<>()) != u_used.end(),
+          "the U_p laws need pulses with different peak speeds, but the " +
+              std::to_string(u_used.size()) +
+              " pulses used all give U_p = " + describe(u_used.front()) +
+              " m/s (their peaks arrive at the same sample): widen the impactor range or "
+              "sample more often");
   fits.peak_energy = fit_power_law(at_pressure ? e_at : e_all, at_pressure ? u_at : u_all);
   fits.peak_momentum = fit_power_law(at_pressure ? m_at : m_all, at_pressure ? u_at : u_all);
   fits.transmission = mean_of(transmitted);

@@ -362,11 +362,11 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
     for (const SweepRun* run : todo) log << "  would run " << run->spec.id << "\n";
     return 0;
   }
-  if (samples_missing && options.worker) {
-    throw InputError("a sweep worker needs the samples prepared first (missing in " +
-                     sweep.samples_dir + ")");
-  }
-  prepare_sweep_samples(sweep, options.threads, provenance, log);
+  // A worker never prepares (the chain is one process's job): it runs what
+  // has a sample and leaves the rest, so workers can start on the samples
+  // that a running preparation has finished.
+  if (!options.worker) prepare_sweep_samples(sweep, options.threads, provenance, log);
+  std::size_t unprepared = 0;
   // Remaining simulated steps, for the sweep's ETA.
   auto steps_of = [](const SweepRun& run) { return run.spec.duration / run.spec.time_step; };
   double steps_left = 0.0;
@@ -377,6 +377,12 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
     const SweepRun& run = *todo[r];
     // A run another worker has finished (and unclaimed) since the list was
     // made is complete by the time its claim is gone: check after claiming.
+    if (options.worker &&
+        !std::filesystem::is_regular_file(sample_path(sweep.samples_dir, run.pressure))) {
+      ++unprepared;
+      steps_left -= steps_of(run);
+      continue;
+    }
     if (options.worker && (!claim_run(sweep, run) || is_complete_run(run_path(sweep, run)))) {
       steps_left -= steps_of(run);
       continue;
@@ -410,6 +416,9 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
     if (options.worker) std::filesystem::remove(claim_path(sweep, run));
     steps_left -= steps_of(run);
     ++done;
+  }
+  if (unprepared > 0) {
+    log << who << "left " << unprepared << " runs whose sample is not prepared yet\n";
   }
   if (options.write_outputs && !options.worker) write_sweep_outputs(sweep, provenance, log);
   return done;

@@ -128,7 +128,9 @@ void check_pipeline(const std::string* dir_) {
   rows.push_back(run(dir_, "c_high_slow", ExperimentKind::kCompression, kHigh, 0.005, 0.012));
   rows.push_back(run(dir_, "c_low_fast", ExperimentKind::kCompression, kLow, 0.1, 0.012));
   rows.push_back(run(dir_, "p_low", ExperimentKind::kPulse, kLow, 0.5, 0.03));
-  rows.push_back(run(dir_, "p_low_heavy", ExperimentKind::kPulse, kLow, 0.5, 0.03, 0.08));
+  // Twice the mass at three times the speed: 18 times the energy, so that
+  // the two peaks arrive samples apart and the U_p laws can be fitted.
+  rows.push_back(run(dir_, "p_low_heavy", ExperimentKind::kPulse, kLow, 1.5, 0.03, 0.08));
   for (const RunSummary& r : rows) {
     EXPECT_NEAR(r.start_bottom_pressure / r.confining_pressure, 1.0, 0.01) << r.id;
   }
@@ -151,7 +153,8 @@ void check_pipeline(const std::string* dir_) {
     EXPECT_GT(r.loss_vs_impactor, 0.0) << r.id;
     EXPECT_LT(r.loss_vs_impactor, 1.0) << r.id;
   }
-  EXPECT_NEAR(rows[4].impactor_energy_per_area, 2.0 * rows[3].impactor_energy_per_area, 1e-9);
+  EXPECT_NEAR(rows[4].impactor_energy_per_area / rows[3].impactor_energy_per_area, 18.0, 1e-9);
+  EXPECT_GT(rows[4].peak_speed, rows[3].peak_speed);  // more energy, faster peak
 
   const std::string csv = *dir_ + "/summary.csv";
   write_summary_csv(csv, rows, build_provenance());

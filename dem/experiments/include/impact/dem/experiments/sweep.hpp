@@ -41,6 +41,8 @@
 // lengths differ by 2x), and a run's result does not depend on which worker
 // did it (the engine is deterministic). Workers print a progress line per
 // minute instead of redrawing one, and leave the summary to the parent.
+// A worker never prepares samples: it skips the runs whose sample is not
+// there yet, so workers can start while a preparation is still running.
 // Claims left by an interrupted sweep are removed by clear_claims before
 // workers start. Separate processes rather than threads: the HDF5 library
 // Debian ships is not thread-safe, and one-thread processes lose nothing to
