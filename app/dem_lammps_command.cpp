@@ -9,6 +9,7 @@
 #include "dem_lammps.hpp"
 #include "impact/dem/experiments/summary.hpp"
 #include "impact/dem/lammps/cluster.hpp"
+#include "impact/dem/lammps/compare.hpp"
 #include "impact/dem/lammps/runner.hpp"
 #include "impact/support/error.hpp"
 
@@ -72,11 +73,13 @@ void run_export(ExportOptions options) {
             << lm::ExportFiles::kInput << ", " << lm::ExportFiles::kMetadata << "}: " << r.spheres
             << " spheres, " << r.steps << " steps of " << r.parameters.time_step << " s, "
             << r.grid.count << " slices\n"
-            << "contact law: " << r.types.count() << " radius classes, damping within +-"
-            << 100.0 * r.law.max_error << "% of the project's (e(v_ref) in ["
-            << r.law.restitution_low << ", " << r.law.restitution_high << "]; one class: +-"
-            << 100.0 * r.law.single_class_error << "%, [" << r.law.single_class_restitution_low
-            << ", " << r.law.single_class_restitution_high << "])\n";
+            << "contact law: " << r.types.count() << " radius classes, " << r.law.walls.size()
+            << " wall fixes per wall, damping within +-" << 100.0 * r.law.pair_max_error
+            << "% (pairs), +-" << 100.0 * r.law.wall_max_error
+            << "% (walls) of the project's (e(v_ref) in [" << r.law.restitution_low << ", "
+            << r.law.restitution_high << "]; one class: +-" << 100.0 * r.law.single_class_error
+            << "%, [" << r.law.single_class_restitution_low << ", "
+            << r.law.single_class_restitution_high << "])\n";
   if (!options.spec.engine_sample.empty()) {
     std::cout << "wrote " << options.spec.engine_sample
               << " (the same start for the project's engine: impact dem run --sample ...)\n";
@@ -128,6 +131,11 @@ void setup_export(CLI::App& parent) {
       ->add_option("--radius-types", options->spec.radius_types,
                    "Radius classes (atom types) for the damping constants")
       ->capture_default_str();
+  command
+      ->add_option("--wall-classes", options->spec.wall_classes,
+                   "Wall fixes per wall, each for consecutive radius classes (0: one per class; "
+                   "fewer run faster, with a wider bound on the walls' damping)")
+      ->capture_default_str();
   command->add_option("--engine-sample", options->spec.engine_sample,
                       "Also write the state LAMMPS starts from (tiled, springs unloaded) as a "
                       "checkpoint for impact dem run");
@@ -163,11 +171,62 @@ void setup_import(CLI::App& parent) {
   command->callback([options]() { run_import(*options); });
 }
 
+// --- compare-runs ------------------------------------------------------------
+
+struct CompareOptions {
+  std::string a, b, name_a = "engine", name_b = "lammps", csv;
+  std::size_t profiles = 4;
+};
+
+void run_compare(const CompareOptions& options) {
+  const ex::RunRecord a = ex::read_run(options.a);
+  const ex::RunRecord b = ex::read_run(options.b);
+  const lm::RunComparison c = lm::compare_runs(a, options.a, b, options.b);
+  const std::string& na = options.name_a;
+  const std::string& nb = options.name_b;
+  if (c.a.kind == "compression") {
+    std::cout << "v_w " << na << " = " << c.a.wave_speed << " +- " << c.a.wave_speed_sd << " m/s, "
+              << nb << " = " << c.b.wave_speed << " +- " << c.b.wave_speed_sd << " m/s, difference "
+              << 100.0 * c.wave_speed_difference << "%\n"
+              << "P_s " << na << " = " << c.a.stable_pressure << " Pa, " << nb << " = "
+              << c.b.stable_pressure << " Pa, difference " << 100.0 * c.stable_pressure_difference
+              << "%\n";
+  } else {
+    std::cout << "U_p " << na << " = " << c.a.peak_speed << " m/s (arrived " << c.a.peak_arrived
+              << "), " << nb << " = " << c.b.peak_speed << " m/s (arrived " << c.b.peak_arrived
+              << "), difference " << 100.0 * c.peak_speed_difference << "%\n"
+              << "energy lost / impactor's: " << na << " " << c.a.loss_vs_impactor << ", " << nb
+              << " " << c.b.loss_vs_impactor << ", difference " << 100.0 * c.loss_difference
+              << "%\n";
+  }
+  if (!options.csv.empty()) {
+    lm::write_profile_csv(options.csv, a, na, b, nb, options.profiles, lammps_provenance());
+    std::cout << "wrote " << options.csv << "\n";
+  }
+}
+
+void setup_compare(CLI::App& parent) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "compare-runs",
+      "Two run files of the same experiment (e.g. the engine's and LAMMPS'): v_w and P_s, or U_p "
+      "and the energy lost, side by side, and their per-slice P_yy profiles as CSV.");
+  command->add_option("a", options->a, "First run file")->required();
+  command->add_option("b", options->b, "Second run file")->required();
+  command->add_option("--name-a", options->name_a, "Name of the first run")->capture_default_str();
+  command->add_option("--name-b", options->name_b, "Name of the second run")->capture_default_str();
+  command->add_option("--csv", options->csv, "Write the P_yy profiles of both to this CSV");
+  command->add_option("--profiles", options->profiles, "Profiles (sample times) in the CSV")
+      ->capture_default_str();
+  command->callback([options]() { run_compare(*options); });
+}
+
 }  // namespace
 
 void setup_dem_lammps(CLI::App& dem) {
   setup_export(dem);
   setup_import(dem);
+  setup_compare(dem);
 }
 
 void add_lammps_sweep_options(CLI::App& sweep, LammpsSweepCommandOptions& options) {

@@ -7,7 +7,8 @@ add_library(impact_dem_lammps
   src/export.cpp
   src/import.cpp
   src/runner.cpp
-  src/cluster.cpp)
+  src/cluster.cpp
+  src/compare.cpp)
 target_include_directories(impact_dem_lammps PUBLIC include)
 target_link_libraries(impact_dem_lammps
   PUBLIC impact_dem_experiments impact_dem impact_support Eigen3::Eigen

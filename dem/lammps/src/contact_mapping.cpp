@@ -83,7 +83,7 @@ struct Span {
 }  // namespace
 
 LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& types,
-                                 double piston_mass) {
+                                 double piston_mass, std::size_t wall_classes) {
   require(!model.tsuji(),
           "export-lammps maps only the project's sqrt(xi) dashpot (hertz-sqrt) onto LAMMPS' "
           "viscoelastic damping; the Tsuji dashpot is not mapped");
@@ -116,24 +116,31 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
       }
       law.pairs.push_back(
           {static_cast<int>(a + 1), static_cast<int>(b + 1), s.geometric_mean(), s.error()});
-      law.max_error = std::max(law.max_error, s.error());
+      law.pair_max_error = std::max(law.pair_max_error, s.error());
     }
   }
+  const std::size_t w_count = wall_classes == 0 ? n : std::min(wall_classes, n);
   Span all_bottom, all_piston;
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t w = 0; w < w_count; ++w) {
+    // radius classes [first, last) in this wall class, as even as possible
+    const std::size_t first = w * n / w_count, last = (w + 1) * n / w_count;
     Span bottom, piston;
-    for (int c = 0; c < 2; ++c) {
-      const double r = c ? types.r_max[a] : types.r_min[a];
-      const double m = c ? types.m_max[a] : types.m_min[a];
-      bottom.add(exact_wall_eta(model, r, m, 0.0));
-      piston.add(exact_wall_eta(model, r, m, piston_mass));
-      all_bottom.add(exact_wall_eta(model, r, m, 0.0));
-      all_piston.add(exact_wall_eta(model, r, m, piston_mass));
+    for (std::size_t a = first; a < last; ++a) {
+      for (int c = 0; c < 2; ++c) {
+        const double r = c ? types.r_max[a] : types.r_min[a];
+        const double m = c ? types.m_max[a] : types.m_min[a];
+        bottom.add(exact_wall_eta(model, r, m, 0.0));
+        piston.add(exact_wall_eta(model, r, m, piston_mass));
+        all_bottom.add(exact_wall_eta(model, r, m, 0.0));
+        all_piston.add(exact_wall_eta(model, r, m, piston_mass));
+      }
     }
-    law.walls.push_back({static_cast<int>(a + 1), bottom.geometric_mean(), piston.geometric_mean(),
-                         bottom.error(), piston.error()});
-    law.max_error = std::max({law.max_error, bottom.error(), piston.error()});
+    law.walls.push_back({static_cast<int>(first + 1), static_cast<int>(last),
+                         bottom.geometric_mean(), piston.geometric_mean(), bottom.error(),
+                         piston.error()});
+    law.wall_max_error = std::max({law.wall_max_error, bottom.error(), piston.error()});
   }
+  law.max_error = std::max(law.pair_max_error, law.wall_max_error);
   law.single_class_error = std::max({all.error(), all_bottom.error(), all_piston.error()});
   // The damping constant scales alpha: e(alpha (1 + err)) is the most
   // dissipative contact, e(alpha / (1 + err)) the least.

@@ -219,8 +219,9 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
     << "#   the pair (~ r^-2). Approximation: one eta_n0 per pair of " << k
     << " radius classes (atom types),\n"
     << "#   the geometric mean of the exact values at the classes' extremes: every contact's\n"
-    << "#   damping within +-" << brief(100.0 * law.max_error)
-    << "% of the project's, e(v_ref) in [" << brief(law.restitution_low) << ", "
+    << "#   damping within +-" << brief(100.0 * law.pair_max_error) << "% (pairs) and +-"
+    << brief(100.0 * law.wall_max_error) << "% (walls, " << law.walls.size()
+    << " fixes per wall) of the project's,\n#   e(v_ref) in [" << brief(law.restitution_low) << ", "
     << brief(law.restitution_high) << "].\n"
     << "#   One constant for all contacts (pair gran/hertz/history) would be off by up to\n"
     << "#   +-" << brief(100.0 * law.single_class_error) << "%, e(v_ref) in ["
@@ -242,10 +243,11 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
     << "), which interacts with nothing.\n\n";
 
   o << "units si\natom_style sphere\natom_modify map array\ndimension 3\nboundary p p f\n"
+    << "# MPI ranks split the box horizontally only: the column is tall and its top empty\n"
+    << "processors * * 1\n"
     << "comm_modify vel yes\n"
     << "read_data " << ExportFiles::kData << "\n\n";
   o << "group grains type 1:" << k << "\ngroup piston type " << piston_type << "\n";
-  for (std::size_t t = 1; t <= k; ++t) o << "group class" << t << " type " << t << "\n";
 
   o << "\n# Pair interactions (eta_n0 per pair of classes; error bound in the comment)\n"
     << "pair_style granular\n"
@@ -259,11 +261,17 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
     o << "neigh_modify exclude type " << t << " " << piston_type << "\n";
   }
 
+  // Wall fix w acts on the radius classes first_type ... last_type.
+  for (std::size_t w = 1; w <= law.walls.size(); ++w) {
+    const WallCoefficient& c = law.walls[w - 1];
+    o << "group wall_class" << w << " type " << c.first_type << ":" << c.last_type << "\n";
+  }
   o << "\n# Bottom wall at Z = 0 (infinite mass)\n";
-  for (const WallCoefficient& w : law.walls) {
-    o << "fix bottom_" << w.type << " class" << w.type << " wall/gran granular "
-      << granular_model(law, w.eta_bottom) << " zplane 0.0 NULL contacts  # +-"
-      << brief(100.0 * w.max_error_bottom) << "%\n";
+  for (std::size_t w = 1; w <= law.walls.size(); ++w) {
+    const WallCoefficient& c = law.walls[w - 1];
+    o << "fix bottom_" << w << " wall_class" << w << " wall/gran granular "
+      << granular_model(law, c.eta_bottom) << " zplane 0.0 NULL contacts  # +-"
+      << brief(100.0 * c.max_error_bottom) << "%\n";
   }
   const double z0 = p.initial_height;
   o << "\n# Piston: its contact plane follows the piston body (atom " << piston_id << ")\n"
@@ -273,14 +281,16 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
     << "variable piston_ke equal 0.5*mass[" << piston_id << "]*vz[" << piston_id << "]^2\n"
     << "region piston_plane plane 0.0 0.0 " << num(z0)
     << " 0.0 0.0 -1.0 side in units box move NULL NULL v_piston_dz\n";
-  for (const WallCoefficient& w : law.walls) {
-    o << "fix piston_" << w.type << " class" << w.type << " wall/gran/region granular "
-      << granular_model(law, w.eta_piston) << " region piston_plane contacts  # +-"
-      << brief(100.0 * w.max_error_piston) << "%\n";
+  for (std::size_t w = 1; w <= law.walls.size(); ++w) {
+    const WallCoefficient& c = law.walls[w - 1];
+    o << "fix piston_" << w << " wall_class" << w << " wall/gran/region granular "
+      << granular_model(law, c.eta_piston) << " region piston_plane contacts  # +-"
+      << brief(100.0 * c.max_error_piston) << "%\n";
   }
   // Wall force sums: contacts column 4 is the Z force on the grain.
+  const std::size_t wall_fixes = law.walls.size();
   std::string bottom_sum, piston_sum;
-  for (std::size_t t = 1; t <= k; ++t) {
+  for (std::size_t t = 1; t <= wall_fixes; ++t) {
     o << "compute bottom_on_" << t << " grains reduce sum f_bottom_" << t << "[4]\n"
       << "compute piston_on_" << t << " grains reduce sum f_piston_" << t << "[4]\n";
     if (t > 1) {
@@ -321,7 +331,7 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
   const char* axis[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     std::string sum;
-    for (std::size_t t = 1; t <= k; ++t) {
+    for (std::size_t t = 1; t <= law.walls.size(); ++t) {
       for (const char* fix : {"bottom_", "piston_"}) {
         if (!sum.empty()) sum += "+";
         const std::string f = std::string("f_") + fix + std::to_string(t);
@@ -405,7 +415,7 @@ ExportResult export_lammps(const std::string& sample, const ExportSpec& spec,
   contact.restitution = e.restitution;
   const ContactModel model(params.material, contact);
   result.types = make_radius_types(system.spheres.radius, system.spheres.mass, spec.radius_types);
-  result.law = map_contact_law(model, result.types, p.piston_mass);
+  result.law = map_contact_law(model, result.types, p.piston_mass, spec.wall_classes);
 
   // Room above the piston for a pulse's rebound; LAMMPS' box is fixed in Z.
   const double z_top = piston.y + std::max(0.25, 0.5 * piston.y);
@@ -428,6 +438,7 @@ ExportResult export_lammps(const std::string& sample, const ExportSpec& spec,
   meta["steps_per_sample"] = result.steps_per_sample;
   meta["tile"] = {spec.tile_x, spec.tile_z};
   meta["radius_types"] = result.types.count();
+  meta["wall_fixes_per_wall"] = result.law.walls.size();
   meta["damping_error_bound"] = result.law.max_error;
   meta["engine_sample"] = spec.engine_sample;
   meta["provenance"] = {{"tool_version", provenance.tool_version},

@@ -263,22 +263,34 @@ ImportResult import_lammps(const std::string& directory) {
   return result;
 }
 
+namespace {
+
+// Provenance inputs become HDF5 attributes: one per name.
+void add_input(Provenance& provenance, const std::string& name, const std::string& value) {
+  for (const auto& input : provenance.inputs) {
+    if (input.first == name) return;
+  }
+  provenance.inputs.emplace_back(name, value);
+}
+
+}  // namespace
+
 ImportResult import_lammps_run(const std::string& directory, const std::string& output,
                                Provenance provenance) {
   ImportResult result = import_lammps(directory);
   const std::filesystem::path dir(directory);
   const nlohmann::json meta = read_json((dir / ExportFiles::kMetadata).string());
-  provenance.inputs.emplace_back("engine", "LAMMPS " + result.lammps_version);
-  provenance.inputs.emplace_back("lammps_input", (dir / ExportFiles::kInput).string());
-  provenance.inputs.emplace_back("lammps_data", (dir / ExportFiles::kData).string());
-  provenance.inputs.emplace_back("lammps_log", (dir / ExportFiles::kLog).string());
-  provenance.inputs.emplace_back("sample", result.record.parameters.sample);
+  add_input(provenance, "engine", "LAMMPS " + result.lammps_version);
+  add_input(provenance, "lammps_input", (dir / ExportFiles::kInput).string());
+  add_input(provenance, "lammps_data", (dir / ExportFiles::kData).string());
+  add_input(provenance, "lammps_log", (dir / ExportFiles::kLog).string());
+  add_input(provenance, "sample", result.record.parameters.sample);
   if (meta.contains("provenance")) {
     const auto& e = meta["provenance"];
-    provenance.inputs.emplace_back("exported_by",
-                                   e.value("command_line", std::string()) + " (impact " +
-                                       e.value("tool_version", std::string()) + ", commit " +
-                                       e.value("git_commit", std::string()) + ")");
+    add_input(provenance, "exported_by",
+              e.value("command_line", std::string()) + " (impact " +
+                  e.value("tool_version", std::string()) + ", commit " +
+                  e.value("git_commit", std::string()) + ")");
   }
   const std::filesystem::path parent = std::filesystem::path(output).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);

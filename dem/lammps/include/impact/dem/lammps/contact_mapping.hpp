@@ -51,7 +51,8 @@
 // model with R_eff = r and m_eff = m (a wall has infinite mass). The
 // project's bottom wall is the same; its piston has m_eff = m M / (m + M),
 // which the wall's eta_n0 absorbs: eta = A(m_eff) / (m sqrt(r)). One wall
-// fix per radius class carries that class's constant.
+// fix per radius class (or per group of consecutive classes, fewer fixes
+// for speed) carries that class's constant.
 //
 // Approximations that remain (besides the class width): LAMMPS takes the
 // tangential relative velocity at the full radii (r_1 w_1 + r_2 w_2) x n,
@@ -94,8 +95,9 @@ struct PairCoefficient {
   double max_error = 0.0;      // relative error bound of the damping constant
 };
 
+// One wall fix serves the radius classes first_type ... last_type.
 struct WallCoefficient {
-  int type = 0;
+  int first_type = 0, last_type = 0;
   double eta_bottom = 0.0, eta_piston = 0.0;  // [1/(s m)]
   double max_error_bottom = 0.0, max_error_piston = 0.0;
 };
@@ -107,16 +109,22 @@ struct LammpsContactLaw {
   double alpha = 0.0, restitution = 0.0, reference_speed = 0.0;
   std::vector<PairCoefficient> pairs;
   std::vector<WallCoefficient> walls;
-  double max_error = 0.0;  // over pairs and walls
+  double max_error = 0.0;       // over pairs and walls
+  double pair_max_error = 0.0;  // over sphere pairs only
+  double wall_max_error = 0.0;  // over wall contacts only
   double restitution_low = 0.0, restitution_high = 0.0;
   // The same bound with one class (one damping constant for every contact).
   double single_class_error = 0.0;
   double single_class_restitution_low = 0.0, single_class_restitution_high = 0.0;
 };
 
-// InputError for the Tsuji dashpot (not mapped).
+// InputError for the Tsuji dashpot (not mapped). `wall_classes` (0: one per
+// radius class) groups consecutive radius classes into fewer wall fixes:
+// each LAMMPS wall fix loops over every atom every step, so 2 x 8 of them
+// cost about as much as the pair style on the paper's column; fewer make
+// the walls' damping bound wider (one class: as for one gamma_n).
 LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& types,
-                                 double piston_mass);
+                                 double piston_mass, std::size_t wall_classes = 0);
 
 // The exact eta_n0 of one contact (m_j = 0: a wall of infinite mass;
 // piston_mass > 0: the piston, with m_eff = m M / (m + M)).

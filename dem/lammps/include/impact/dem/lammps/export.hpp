@@ -79,6 +79,7 @@ struct ExportSpec {
   experiments::ExperimentSpec experiment;  // kind, speed, duration, dt, ... (threads unused)
   int tile_x = 1, tile_z = 1;              // copies of the sample along x and z
   std::size_t radius_types = 8;            // radius classes (contact_mapping.hpp)
+  std::size_t wall_classes = 0;            // wall fixes per wall (0: one per radius class)
   // When not empty: also write the state the LAMMPS run starts from (tiled,
   // tangential springs unloaded) as a project checkpoint, so that the
   // engine can run the identical experiment (`impact dem run --sample`).
