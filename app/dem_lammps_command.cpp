@@ -230,7 +230,10 @@ void setup_dem_lammps(CLI::App& dem) {
 }
 
 void add_lammps_sweep_options(CLI::App& sweep, LammpsSweepCommandOptions& options) {
-  sweep.add_option("--engine", options.engine, "project or lammps (export -> lmp -> import)")
+  sweep
+      .add_option("--engine", options.engine,
+                  "project or lammps (export -> lmp -> import; one run at a time, --jobs does not "
+                  "apply, use --mpi-ranks)")
       ->capture_default_str()
       ->check(CLI::IsMember({"project", "lammps"}));
   sweep.add_option("--slurm", options.slurm,

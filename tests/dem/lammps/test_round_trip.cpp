@@ -37,10 +37,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "impact/dem/experiments/experiment.hpp"
 #include "impact/dem/experiments/preparation.hpp"
 #include "impact/dem/experiments/summary.hpp"
+#include "impact/dem/experiments/sweep.hpp"
+#include "impact/dem/lammps/cluster.hpp"
 #include "impact/dem/lammps/runner.hpp"
 
 #ifndef IMPACT_LMP
@@ -166,6 +170,65 @@ TEST_F(LammpsRoundTrip, PulseLosesTheSameEnergy) {
       << "LAMMPS " << p.lammps_row.loss_vs_impactor << ", engine " << p.engine_row.loss_vs_impactor;
   // The free piston starts at the kick speed in both.
   EXPECT_NEAR(p.lammps.samples.front().piston_velocity, -0.5, 1e-12);
+}
+
+// A sweep file of two runs on the reduced sample: `sweep --engine lammps`
+// writes the run files the engine's sweep would (complete, at run_path), and
+// `sweep --slurm` writes one export per run not yet done, runs.txt and a job
+// array of that many tasks, and an import script naming every run file.
+TEST_F(LammpsRoundTrip, SweepsRunThroughLammpsOrBecomeSlurmJobs) {
+  const std::string root = *dir_ + "/sweep";
+  std::filesystem::create_directories(root);
+  const std::string file = root + "/sweep.toml";
+  {
+    std::ofstream toml(file);
+    toml << "[sweep]\nid = \"lammps-test\"\ndescription = \"two runs\"\n"
+         << "samples_dir = \"" << *dir_ << "\"\nruns_dir = \"" << root << "/runs\"\n"
+         << "summary = \"" << root << "/summary.csv\"\ncalibration = \"" << root
+         << "/calibration.toml\"\n\n[preparation]\npressures_pa = [1000]\n\n"
+         << "[run]\ntime_step_s = 1e-5\nrestitution = 0.5\nsample_interval_s = 5e-4\n"
+         << "slice_thickness_m = 0.05\n\n"
+         << "[[experiment]]\nkind = \"compression\"\npressures_pa = [1000]\n"
+         << "speeds_m_s = [0.1, 0.2]\nduration_s = 0.004\n";
+  }
+  const ex::Sweep sweep = ex::load_sweep(file);
+  ASSERT_EQ(sweep.runs.size(), 2u);
+
+  // Slurm first, while no run is complete: two jobs.
+  SlurmOptions slurm;
+  slurm.ranks_per_run = 4;
+  std::ostringstream log;
+  EXPECT_EQ(write_slurm_sweep(sweep, root + "/slurm", slurm, build_provenance(), log), 2u);
+  for (const ex::SweepRun& run : sweep.runs) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(root + "/slurm/" + run.spec.id + "/in.lmp"));
+    EXPECT_TRUE(std::filesystem::is_regular_file(root + "/slurm/" + run.spec.id + "/data.lmp"));
+  }
+  std::ifstream job(root + "/slurm/job.sbatch");
+  const std::string text((std::istreambuf_iterator<char>(job)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("#SBATCH --array=0-1\n"), std::string::npos);
+  EXPECT_NE(text.find("#SBATCH --ntasks=4\n"), std::string::npos);
+  EXPECT_NE(text.find("srun lmp -in in.lmp"), std::string::npos);
+  std::ifstream import(root + "/slurm/import.sh");
+  const std::string script((std::istreambuf_iterator<char>(import)),
+                           std::istreambuf_iterator<char>());
+  for (const ex::SweepRun& run : sweep.runs) {
+    EXPECT_NE(script.find(std::filesystem::absolute(ex::run_path(sweep, run)).string()),
+              std::string::npos)
+        << run.spec.id;
+  }
+
+  // Then LAMMPS here: the run files appear, complete, where the engine puts them.
+  LammpsSweepOptions lammps;
+  lammps.runner.lmp = IMPACT_LMP;
+  ex::SweepOptions options;
+  options.write_outputs = false;  // two runs do not make a calibration
+  EXPECT_EQ(run_sweep_on_lammps(sweep, options, lammps, build_provenance(), log), 2u);
+  for (const ex::SweepRun& run : sweep.runs) {
+    EXPECT_TRUE(ex::is_complete_run(ex::run_path(sweep, run))) << run.spec.id;
+  }
+  // Nothing left to do, and nothing left for Slurm.
+  EXPECT_EQ(run_sweep_on_lammps(sweep, options, lammps, build_provenance(), log), 0u);
+  EXPECT_EQ(write_slurm_sweep(sweep, root + "/slurm2", slurm, build_provenance(), log), 0u);
 }
 
 }  // namespace
