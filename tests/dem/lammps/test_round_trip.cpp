@@ -30,7 +30,11 @@
 // - the pulse: both runs see the peak arrive, and the energy lost against
 //   the impactor's agrees within 10% (same reasoning: only the damping
 //   constants differ, within their bound).
-// Run time: about 2 s of LAMMPS and under 10 s in all in Release.
+// - sweeps: `sweep --slurm` and `sweep --engine lammps` on a two-run sweep
+//   file (exact checks on what is written).
+// All in one test so that the sample is prepared once (gtest_discover_tests
+// runs each test in its own process): about 2 s of LAMMPS and under 10 s in
+// all in Release, about 30 s under AddressSanitizer (the preparation).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -59,7 +63,7 @@ namespace ex = impact::dem::experiments;
 constexpr double kPressure = 1000.0;
 
 class LammpsRoundTrip : public ::testing::Test {
- protected:
+ public:
   static void SetUpTestSuite() {
     dir_ = new std::string((std::filesystem::temp_directory_path() /
                             ("impact_dem_lammps_" + std::to_string(::getpid())))
@@ -127,10 +131,9 @@ class LammpsRoundTrip : public ::testing::Test {
 
 std::string* LammpsRoundTrip::dir_ = nullptr;
 
-TEST_F(LammpsRoundTrip, CompressionFrontSpeedMatchesTheEngine) {
-  const Pair p = run_both("compression", ex::ExperimentKind::kCompression, 0.1, 0.012);
+void check_compression(const LammpsRoundTrip::Pair& p, const std::string& dir) {
   ASSERT_TRUE(p.lammps.complete);
-  ASSERT_TRUE(ex::is_complete_run(*dir_ + "/compression_lammps.h5"));
+  ASSERT_TRUE(ex::is_complete_run(dir + "/compression_lammps.h5"));
   ASSERT_EQ(p.lammps.samples.size(), p.engine.samples.size());
   ASSERT_EQ(p.lammps.grid.count, p.engine.grid.count);
   EXPECT_EQ(p.lammps.parameters.kind, "compression");
@@ -160,8 +163,7 @@ TEST_F(LammpsRoundTrip, CompressionFrontSpeedMatchesTheEngine) {
   EXPECT_GT(p.lammps_row.stable_pressure, kPressure);
 }
 
-TEST_F(LammpsRoundTrip, PulseLosesTheSameEnergy) {
-  const Pair p = run_both("pulse", ex::ExperimentKind::kPulse, 0.5, 0.03);
+void check_pulse(const LammpsRoundTrip::Pair& p) {
   ASSERT_TRUE(p.lammps.complete);
   EXPECT_EQ(p.lammps.parameters.kind, "pulse");
   ASSERT_TRUE(p.engine_row.peak_arrived);
@@ -176,14 +178,14 @@ TEST_F(LammpsRoundTrip, PulseLosesTheSameEnergy) {
 // writes the run files the engine's sweep would (complete, at run_path), and
 // `sweep --slurm` writes one export per run not yet done, runs.txt and a job
 // array of that many tasks, and an import script naming every run file.
-TEST_F(LammpsRoundTrip, SweepsRunThroughLammpsOrBecomeSlurmJobs) {
-  const std::string root = *dir_ + "/sweep";
+void check_sweeps(const std::string& dir) {
+  const std::string root = dir + "/sweep";
   std::filesystem::create_directories(root);
   const std::string file = root + "/sweep.toml";
   {
     std::ofstream toml(file);
     toml << "[sweep]\nid = \"lammps-test\"\ndescription = \"two runs\"\n"
-         << "samples_dir = \"" << *dir_ << "\"\nruns_dir = \"" << root << "/runs\"\n"
+         << "samples_dir = \"" << dir << "\"\nruns_dir = \"" << root << "/runs\"\n"
          << "summary = \"" << root << "/summary.csv\"\ncalibration = \"" << root
          << "/calibration.toml\"\n\n[preparation]\npressures_pa = [1000]\n\n"
          << "[run]\ntime_step_s = 1e-5\nrestitution = 0.5\nsample_interval_s = 5e-4\n"
@@ -229,6 +231,23 @@ TEST_F(LammpsRoundTrip, SweepsRunThroughLammpsOrBecomeSlurmJobs) {
   // Nothing left to do, and nothing left for Slurm.
   EXPECT_EQ(run_sweep_on_lammps(sweep, options, lammps, build_provenance(), log), 0u);
   EXPECT_EQ(write_slurm_sweep(sweep, root + "/slurm2", slurm, build_provenance(), log), 0u);
+}
+
+// One test, one process: the sample is prepared once (most of the time under
+// AddressSanitizer) for the three checks.
+TEST_F(LammpsRoundTrip, CompressionPulseAndSweepsMatchTheEngine) {
+  {
+    SCOPED_TRACE("compression");
+    check_compression(run_both("compression", ex::ExperimentKind::kCompression, 0.1, 0.012), *dir_);
+  }
+  {
+    SCOPED_TRACE("pulse");
+    check_pulse(run_both("pulse", ex::ExperimentKind::kPulse, 0.5, 0.03));
+  }
+  {
+    SCOPED_TRACE("sweeps");
+    check_sweeps(*dir_);
+  }
 }
 
 }  // namespace
