@@ -42,6 +42,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "impact/dem/experiments/experiment.hpp"
@@ -155,6 +156,8 @@ void check_compression(const LammpsRoundTrip::Pair& p, const std::string& dir) {
   EXPECT_NEAR(l0.piston_pressure / kPressure, 1.0, 0.01);
   EXPECT_NEAR(p.lammps.samples.back().piston_y, p.engine.samples.back().piston_y, 1e-9);
 
+  std::cout << "v_w: engine " << p.engine_row.wave_speed << " m/s, LAMMPS "
+            << p.lammps_row.wave_speed << " m/s\n";
   ASSERT_TRUE(std::isfinite(p.engine_row.wave_speed));
   ASSERT_TRUE(std::isfinite(p.lammps_row.wave_speed));
   EXPECT_NEAR(p.lammps_row.wave_speed / p.engine_row.wave_speed, 1.0, 0.10)
@@ -166,6 +169,10 @@ void check_compression(const LammpsRoundTrip::Pair& p, const std::string& dir) {
 void check_pulse(const LammpsRoundTrip::Pair& p) {
   ASSERT_TRUE(p.lammps.complete);
   EXPECT_EQ(p.lammps.parameters.kind, "pulse");
+  std::cout << "pulse: U_p engine " << p.engine_row.peak_speed << " m/s, LAMMPS "
+            << p.lammps_row.peak_speed << " m/s; energy lost engine "
+            << p.engine_row.loss_vs_impactor << ", LAMMPS " << p.lammps_row.loss_vs_impactor
+            << "\n";
   ASSERT_TRUE(p.engine_row.peak_arrived);
   ASSERT_TRUE(p.lammps_row.peak_arrived);
   EXPECT_NEAR(p.lammps_row.loss_vs_impactor / p.engine_row.loss_vs_impactor, 1.0, 0.10)
