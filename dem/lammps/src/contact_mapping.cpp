@@ -82,11 +82,65 @@ struct Span {
 
 }  // namespace
 
+double lammps_tsuji_alpha(double coefficient) {
+  const double e = coefficient;
+  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
+         18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+}
+
+double lammps_tsuji_coefficient(double alpha) {
+  // The polynomial falls monotonically from 1.2728 at 0 to 3e-4 at 1.
+  require(alpha > lammps_tsuji_alpha(1.0) && alpha < lammps_tsuji_alpha(0.0),
+          "the Tsuji dashpot's alpha = " + describe(alpha) +
+              " lies outside what LAMMPS' damping tsuji can give (" +
+              describe(lammps_tsuji_alpha(1.0)) + " ... " + describe(lammps_tsuji_alpha(0.0)) +
+              "; restitutions below about 0.25 do not map)");
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (lammps_tsuji_alpha(mid) > alpha ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+namespace {
+
+// The Tsuji dashpot, A = alpha sqrt(m_eff k_n), is LAMMPS' `damping tsuji`
+// exactly for every sphere pair and the bottom wall; only the piston's
+// m_eff = m M / (m + M) differs from LAMMPS' m, absorbed per class.
+void map_tsuji(const ContactModel& model, const RadiusTypes& types, double piston_mass,
+               std::size_t w_count, LammpsContactLaw& law) {
+  law.tsuji = true;
+  const double exact = lammps_tsuji_coefficient(law.alpha);
+  const std::size_t n = types.count();
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a; b < n; ++b) {
+      law.pairs.push_back({static_cast<int>(a + 1), static_cast<int>(b + 1), exact, 0.0});
+    }
+  }
+  Span all_piston;
+  for (std::size_t w = 0; w < w_count; ++w) {
+    const std::size_t first = w * n / w_count, last = (w + 1) * n / w_count;
+    Span piston;
+    for (std::size_t a = first; a < last; ++a) {
+      for (const double m : {types.m_min[a], types.m_max[a]}) {
+        const double alpha = model.alpha() * std::sqrt(effective_mass(m, piston_mass) / m);
+        piston.add(alpha);
+        all_piston.add(alpha);
+      }
+    }
+    law.walls.push_back({static_cast<int>(first + 1), static_cast<int>(last), exact,
+                         lammps_tsuji_coefficient(piston.geometric_mean()), 0.0, piston.error()});
+    law.wall_max_error = std::max(law.wall_max_error, piston.error());
+  }
+  law.max_error = law.wall_max_error;
+  law.single_class_error = all_piston.error();
+}
+
+}  // namespace
+
 LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& types,
                                  double piston_mass, std::size_t wall_classes) {
-  require(!model.tsuji(),
-          "export-lammps maps only the project's sqrt(xi) dashpot (hertz-sqrt) onto LAMMPS' "
-          "viscoelastic damping; the Tsuji dashpot is not mapped");
   const Material& material = model.material();
   const ContactParams& params = model.params();
   LammpsContactLaw law;
@@ -99,6 +153,18 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
   law.reference_speed = params.reference_speed;
 
   const std::size_t n = types.count();
+  const std::size_t w_count = wall_classes == 0 ? n : std::min(wall_classes, n);
+  const DampingModel form = params.damping;
+  if (model.tsuji()) {
+    map_tsuji(model, types, piston_mass, w_count, law);
+    law.restitution_low = dimensionless_restitution(law.alpha * (1.0 + law.max_error), form);
+    law.restitution_high = dimensionless_restitution(law.alpha / (1.0 + law.max_error), form);
+    law.single_class_restitution_low =
+        dimensionless_restitution(law.alpha * (1.0 + law.single_class_error), form);
+    law.single_class_restitution_high =
+        dimensionless_restitution(law.alpha / (1.0 + law.single_class_error), form);
+    return law;
+  }
   Span all;
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a; b < n; ++b) {
@@ -119,7 +185,6 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
       law.pair_max_error = std::max(law.pair_max_error, s.error());
     }
   }
-  const std::size_t w_count = wall_classes == 0 ? n : std::min(wall_classes, n);
   Span all_bottom, all_piston;
   for (std::size_t w = 0; w < w_count; ++w) {
     // radius classes [first, last) in this wall class, as even as possible
@@ -144,7 +209,6 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
   law.single_class_error = std::max({all.error(), all_bottom.error(), all_piston.error()});
   // The damping constant scales alpha: e(alpha (1 + err)) is the most
   // dissipative contact, e(alpha / (1 + err)) the least.
-  const DampingModel form = params.damping;
   law.restitution_low = dimensionless_restitution(law.alpha * (1.0 + law.max_error), form);
   law.restitution_high = dimensionless_restitution(law.alpha / (1.0 + law.max_error), form);
   law.single_class_restitution_low =

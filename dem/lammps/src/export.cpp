@@ -139,7 +139,8 @@ nlohmann::json parameters_json(const ex::RunParameters& p) {
 
 std::string granular_model(const LammpsContactLaw& law, double eta) {
   return "hertz " + num(law.kn) + " " + num(eta) + " tangential mindlin " + num(law.kt) + " 0.0 " +
-         num(law.friction) + " damping viscoelastic limit_damping";
+         num(law.friction) + " damping " + (law.tsuji ? "tsuji" : "viscoelastic") +
+         " limit_damping";
 }
 
 void write_data(const std::string& path, const System& system, const RadiusTypes& types,
@@ -210,27 +211,38 @@ void write_input(const std::string& path, const ex::RunParameters& p, const ex::
     << " Pa (times a = sqrt(R_eff xi): the project's kappa k_n sqrt(xi), exact;\n"
     << "#   linear_history would not multiply by a here, and be ~4000x stiffer)\n"
     << "#   x_gamma_t = 0 (no tangential dashpot), mu_s = mu = " << num(law.friction)
-    << " (Coulomb on the clamped normal force, exact)\n"
-    << "#   damping viscoelastic: F_d = eta_n0 m_eff sqrt(R_eff xi) xi_dot; the project's\n"
-    << "#   F_d = A sqrt(xi) xi_dot, A = alpha v_ref^(-1/5) m_eff^(2/5) k_n(r_eff)^(3/5),\n"
-    << "#   alpha = " << brief(law.alpha) << " (e = " << num(law.restitution)
-    << " at v_ref = " << num(law.reference_speed)
-    << " m/s), so eta_n0 = A / (m_eff sqrt(R_eff)) depends on\n"
-    << "#   the pair (~ r^-2). Approximation: one eta_n0 per pair of " << k
-    << " radius classes (atom types),\n"
-    << "#   the geometric mean of the exact values at the classes' extremes: every contact's\n"
-    << "#   damping within +-" << brief(100.0 * law.pair_max_error) << "% (pairs) and +-"
-    << brief(100.0 * law.wall_max_error) << "% (walls, " << law.walls.size()
-    << " fixes per wall) of the project's,\n#   e(v_ref) in [" << brief(law.restitution_low) << ", "
-    << brief(law.restitution_high) << "].\n"
-    << "#   One constant for all contacts (pair gran/hertz/history) would be off by up to\n"
-    << "#   +-" << brief(100.0 * law.single_class_error) << "%, e(v_ref) in ["
-    << brief(law.single_class_restitution_low) << ", " << brief(law.single_class_restitution_high)
-    << "]. (This LAMMPS, 29 Sep 2021, has no damping coeff_restitution.)\n"
-    << "#   limit_damping: F_n = max(0, F_e + F_d), as the project.\n"
-    << "#   Walls: R_eff = r, LAMMPS m_eff = m; bottom eta = A(m) / (m sqrt(r)), piston\n"
-    << "#   eta = A(m M / (m + M)) / (m sqrt(r)) with M = " << brief(p.piston_mass)
-    << " kg, per class as above.\n"
+    << " (Coulomb on the clamped normal force, exact)\n";
+  if (law.tsuji) {
+    o << "#   damping tsuji: F_d = alpha_L sqrt(m_eff k_n a) xi_dot = the project's Tsuji\n"
+      << "#   A xi^(1/4) xi_dot, A = alpha sqrt(m_eff k_n(r_eff)), alpha = " << brief(law.alpha)
+      << " (e = " << num(law.restitution) << "), exact\n"
+      << "#   for every pair with LAMMPS' coefficient c = "
+      << (law.pairs.empty() ? 0.0 : law.pairs.front().eta)
+      << " (its fit alpha_L(c) = alpha; c is not e).\n"
+      << "#   Piston: m_eff = m M / (m + M) against LAMMPS' m, per class: within +-"
+      << brief(100.0 * law.wall_max_error) << "%.\n";
+  } else {
+    o << "#   damping viscoelastic: F_d = eta_n0 m_eff sqrt(R_eff xi) xi_dot; the project's\n"
+      << "#   F_d = A sqrt(xi) xi_dot, A = alpha v_ref^(-1/5) m_eff^(2/5) k_n(r_eff)^(3/5),\n"
+      << "#   alpha = " << brief(law.alpha) << " (e = " << num(law.restitution)
+      << " at v_ref = " << num(law.reference_speed)
+      << " m/s), so eta_n0 = A / (m_eff sqrt(R_eff)) depends on\n"
+      << "#   the pair (~ r^-2). Approximation: one eta_n0 per pair of " << k
+      << " radius classes (atom types),\n"
+      << "#   the geometric mean of the exact values at the classes' extremes: every contact's\n"
+      << "#   damping within +-" << brief(100.0 * law.pair_max_error) << "% (pairs) and +-"
+      << brief(100.0 * law.wall_max_error) << "% (walls, " << law.walls.size()
+      << " fixes per wall) of the project's,\n#   e(v_ref) in [" << brief(law.restitution_low)
+      << ", " << brief(law.restitution_high) << "].\n"
+      << "#   One constant for all contacts (pair gran/hertz/history) would be off by up to\n"
+      << "#   +-" << brief(100.0 * law.single_class_error) << "%, e(v_ref) in ["
+      << brief(law.single_class_restitution_low) << ", " << brief(law.single_class_restitution_high)
+      << "]. (This LAMMPS, 29 Sep 2021, has no damping coeff_restitution.)\n"
+      << "#   Walls: R_eff = r, LAMMPS m_eff = m; bottom eta = A(m) / (m sqrt(r)), piston\n"
+      << "#   eta = A(m M / (m + M)) / (m sqrt(r)) with M = " << brief(p.piston_mass)
+      << " kg, per class as above.\n";
+  }
+  o << "#   limit_damping: F_n = max(0, F_e + F_d), as the project.\n"
     << "#   Not transferred: the sample's tangential springs (they start unloaded).\n"
     << "#   Differences left: LAMMPS' tangential contact velocity uses the full radii (the\n"
     << "#   project r - xi/2; relative difference ~ xi/2r < 1e-4).\n"

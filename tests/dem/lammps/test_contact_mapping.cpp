@@ -91,12 +91,35 @@ TEST(ContactMapping, EveryPairIsWithinTheStatedBound) {
   EXPECT_LT(finer.max_error, 0.6 * law.max_error);
 }
 
-TEST(ContactMapping, RefusesTheTsujiDashpotAndBadClasses) {
+// The Tsuji dashpot is LAMMPS' damping tsuji with the coefficient c whose
+// fit alpha_L(c) is the project's alpha: exact for pairs and the bottom wall
+// (bound 0), the piston within its m_eff bound (sqrt(M / (m + M)) ~ 1%).
+// The fit's values are LAMMPS' (pair_granular; checked here against a
+// LAMMPS head-on collision, docs/lammps.md): alpha_L(0.5) = 0.34074. A
+// restitution of 0.1 needs alpha = 2.78 > alpha_L(0) = 1.2728: refused.
+TEST(ContactMapping, TsujiMapsExactlyThroughLammpsFit) {
+  EXPECT_NEAR(lammps_tsuji_alpha(0.5), 0.34074, 1e-5);
   ContactParams tsuji;
   tsuji.damping = DampingModel::kTsuji;
+  const ContactModel model(Material{}, tsuji);
+  const Grains g = paper_grains(100, 1);
+  const LammpsContactLaw law = map_contact_law(model, make_radius_types(g.radius, g.mass, 4), 2.88);
+  EXPECT_TRUE(law.tsuji);
+  ASSERT_FALSE(law.pairs.empty());
+  EXPECT_NEAR(lammps_tsuji_alpha(law.pairs.front().eta), model.alpha(), 1e-12);
+  EXPECT_EQ(law.pair_max_error, 0.0);
+  EXPECT_GT(law.wall_max_error, 0.0);
+  EXPECT_LT(law.wall_max_error, 0.01);
+  EXPECT_NEAR(law.restitution_low, 0.5, 0.01);
+  EXPECT_NEAR(law.restitution_high, 0.5, 0.01);
+  tsuji.restitution = 0.1;
+  EXPECT_THROW(map_contact_law(ContactModel(Material{}, tsuji),
+                               make_radius_types(g.radius, g.mass, 4), 2.88),
+               InputError);
+}
+
+TEST(ContactMapping, RefusesBadClasses) {
   const Grains g = paper_grains(10, 1);
-  const RadiusTypes types = make_radius_types(g.radius, g.mass, 2);
-  EXPECT_THROW(map_contact_law(ContactModel(Material{}, tsuji), types, 2.88), InputError);
   EXPECT_THROW(make_radius_types(g.radius, g.mass, 0), InputError);
   EXPECT_THROW(make_radius_types({}, {}, 2), InputError);
   // Equal spheres: one class whatever was asked, and no error.

@@ -60,8 +60,20 @@
 // tangential springs of the settled sample are not transferred (a data file
 // cannot carry pair histories), so the LAMMPS run starts with unloaded
 // springs (export-lammps --engine-sample writes the same state for the
-// project's engine). Only the project's sqrt(xi) dashpot (kHertzSqrt) is
-// mapped; the Tsuji form is refused.
+// project's engine).
+//
+// The engine's other dashpot, Tsuji's A = alpha sqrt(m_eff k_n) xi^(1/4)
+// (kTsuji), is LAMMPS' `damping tsuji`, F_d = alpha_L sqrt(m_eff k_n a) xi_dot
+// = alpha_L sqrt(m_eff k_n(r_eff)) xi^(1/4) xi_dot, exactly, for every pair
+// with one constant, once alpha_L = alpha. LAMMPS computes alpha_L from its
+// coefficient c with a fit, alpha_L = 1.2728 - 4.2783 c + 11.087 c^2 -
+// 22.348 c^3 + 27.467 c^4 - 18.022 c^5 + 4.8218 c^6 (not the restitution
+// of this Hertzian form: c = 0.5 gives e = 0.646 in a head-on collision in
+// LAMMPS, which is the dimensionless solution's e(0.3407)), so the export
+// passes the c that gives the project's alpha (c = 0.2964 for e = 0.5,
+// with which LAMMPS gave e = 0.49997 at 1 and at 0.1 m/s);
+// restitutions below about 0.25 (alpha > 1.2728) cannot be mapped. Only the
+// piston's m_eff = m M / (m + M) is absorbed per class, as above.
 #pragma once
 
 #include <cstddef>
@@ -91,7 +103,7 @@ RadiusTypes make_radius_types(const std::vector<double>& radius, const std::vect
 
 struct PairCoefficient {
   int type_i = 0, type_j = 0;  // type_i <= type_j
-  double eta = 0.0;            // eta_n0 [1/(s m)]
+  double eta = 0.0;            // eta_n0 [1/(s m)], or LAMMPS' tsuji coefficient c
   double max_error = 0.0;      // relative error bound of the damping constant
 };
 
@@ -103,8 +115,9 @@ struct WallCoefficient {
 };
 
 struct LammpsContactLaw {
-  double kn = 0.0;  // hertz k_n [Pa]
-  double kt = 0.0;  // mindlin k_t [Pa]
+  bool tsuji = false;  // damping tsuji (coefficients are LAMMPS' c) or viscoelastic (eta_n0)
+  double kn = 0.0;     // hertz k_n [Pa]
+  double kt = 0.0;     // mindlin k_t [Pa]
   double friction = 0.0;
   double alpha = 0.0, restitution = 0.0, reference_speed = 0.0;
   std::vector<PairCoefficient> pairs;
@@ -118,13 +131,18 @@ struct LammpsContactLaw {
   double single_class_restitution_low = 0.0, single_class_restitution_high = 0.0;
 };
 
-// InputError for the Tsuji dashpot (not mapped). `wall_classes` (0: one per
+// InputError for a Tsuji restitution LAMMPS cannot give. `wall_classes` (0: one per
 // radius class) groups consecutive radius classes into fewer wall fixes:
 // each LAMMPS wall fix loops over every atom every step, so 2 x 8 of them
 // cost about as much as the pair style on the paper's column; fewer make
 // the walls' damping bound wider (one class: as for one gamma_n).
 LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& types,
                                  double piston_mass, std::size_t wall_classes = 0);
+
+// LAMMPS' damping tsuji: alpha_L of its coefficient c, and the c in [0, 1]
+// that gives alpha (bisection; InputError outside the polynomial's range).
+double lammps_tsuji_alpha(double coefficient);
+double lammps_tsuji_coefficient(double alpha);
 
 // The exact eta_n0 of one contact (m_j = 0: a wall of infinite mass;
 // piston_mass > 0: the piston, with m_eff = m M / (m + M)).
