@@ -137,6 +137,17 @@ void map_tsuji(const ContactModel& model, const RadiusTypes& types, double pisto
   law.single_class_error = all_piston.error();
 }
 
+// The damping constant scales alpha: e(alpha (1 + err)) is the most
+// dissipative contact, e(alpha / (1 + err)) the least.
+void set_restitution_bounds(DampingModel form, LammpsContactLaw& law) {
+  law.restitution_low = dimensionless_restitution(law.alpha * (1.0 + law.max_error), form);
+  law.restitution_high = dimensionless_restitution(law.alpha / (1.0 + law.max_error), form);
+  law.single_class_restitution_low =
+      dimensionless_restitution(law.alpha * (1.0 + law.single_class_error), form);
+  law.single_class_restitution_high =
+      dimensionless_restitution(law.alpha / (1.0 + law.single_class_error), form);
+}
+
 }  // namespace
 
 LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& types,
@@ -157,12 +168,7 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
   const DampingModel form = params.damping;
   if (model.tsuji()) {
     map_tsuji(model, types, piston_mass, w_count, law);
-    law.restitution_low = dimensionless_restitution(law.alpha * (1.0 + law.max_error), form);
-    law.restitution_high = dimensionless_restitution(law.alpha / (1.0 + law.max_error), form);
-    law.single_class_restitution_low =
-        dimensionless_restitution(law.alpha * (1.0 + law.single_class_error), form);
-    law.single_class_restitution_high =
-        dimensionless_restitution(law.alpha / (1.0 + law.single_class_error), form);
+    set_restitution_bounds(form, law);
     return law;
   }
   Span all;
@@ -207,14 +213,7 @@ LammpsContactLaw map_contact_law(const ContactModel& model, const RadiusTypes& t
   }
   law.max_error = std::max(law.pair_max_error, law.wall_max_error);
   law.single_class_error = std::max({all.error(), all_bottom.error(), all_piston.error()});
-  // The damping constant scales alpha: e(alpha (1 + err)) is the most
-  // dissipative contact, e(alpha / (1 + err)) the least.
-  law.restitution_low = dimensionless_restitution(law.alpha * (1.0 + law.max_error), form);
-  law.restitution_high = dimensionless_restitution(law.alpha / (1.0 + law.max_error), form);
-  law.single_class_restitution_low =
-      dimensionless_restitution(law.alpha * (1.0 + law.single_class_error), form);
-  law.single_class_restitution_high =
-      dimensionless_restitution(law.alpha / (1.0 + law.single_class_error), form);
+  set_restitution_bounds(form, law);
   return law;
 }
 
