@@ -2,6 +2,7 @@
 //   plot curves       the paper's escaping-particles figure
 //   plot wave-speed   v_w against pressure with the calibration's fits
 //   plot uncertainty  Monte Carlo lofting-radius distributions
+//   plot laws         the P_i and U_p power laws: DEM points, fit, reference
 #include <iostream>
 #include <memory>
 
@@ -28,6 +29,12 @@ struct CurvesPlotOptions : PlotOptions {
 
 struct WaveSpeedPlotOptions : PlotOptions {
   std::string data;
+};
+
+struct LawsPlotOptions : PlotOptions {
+  std::string data;
+  std::string reference = scaling::default_calibration_path();
+  double peak_law_pressure = 10.0;
 };
 
 struct UncertaintyPlotOptions : PlotOptions {
@@ -81,6 +88,56 @@ void run_plot_uncertainty(const UncertaintyPlotOptions& options) {
   report(missions::plot_uncertainty(results, options.output, formats));
 }
 
+// Three figures from a DEM summary: P_i against v_c (compressions), U_p
+// against E* and against M* (the pulses at the peak-law pressure), each with
+// the law of --calibration (fitted to these runs) and of --reference.
+void run_plot_laws(const LawsPlotOptions& options) {
+  const std::vector<missions::FigureFormat> formats =
+      missions::parse_figure_formats(options.figure_format);
+  missions::find_gnuplot();
+  const scaling::Calibration fitted = scaling::load_calibration(options.model.calibration_path);
+  const scaling::Calibration reference = scaling::load_calibration(options.reference);
+  const auto figure = [&](const char* title, const char* law, const char* x_label,
+                          const char* y_label,
+                          scaling::PowerLaw (*law_of)(const scaling::Calibration&),
+                          missions::MeasuredPoints points) {
+    missions::PowerLawFigure f;
+    f.title = title;
+    f.law_text = law;
+    f.x_label = x_label;
+    f.y_label = y_label;
+    f.fitted = law_of(fitted);
+    f.reference = law_of(reference);
+    f.fitted_label = fitted.id;
+    f.reference_label = reference.id;
+    f.measured = std::move(points);
+    return f;
+  };
+  std::vector<std::string> files;
+  const auto draw = [&](const missions::PowerLawFigure& f, const char* suffix) {
+    for (const std::string& file : missions::plot_power_law(f, options.output + suffix, formats))
+      files.push_back(file);
+  };
+  draw(figure("Pressure induced by a compressing piston", "P_i = k v_c^m", "piston speed v_c (m/s)",
+              "induced pressure P_i (Pa)", &scaling::induced_pressure_law,
+              missions::read_csv_points(options.data, "piston_speed_m_s", "induced_pressure_pa")),
+       "_induced_pressure");
+  draw(figure("Speed of the energy peak", "U_p = k E*^alpha", "impactor energy per area E* (J/m^2)",
+              "peak speed U_p (m/s)", &scaling::peak_speed_energy_law,
+              missions::read_csv_points(options.data, "impactor_energy_per_area_j_m2",
+                                        "peak_speed_m_s", "confining_pressure_pa",
+                                        options.peak_law_pressure)),
+       "_peak_energy");
+  draw(figure("Speed of the energy peak", "U_p = k M*^beta",
+              "impactor momentum per area M* (kg/(m s))", "peak speed U_p (m/s)",
+              &scaling::peak_speed_momentum_law,
+              missions::read_csv_points(options.data, "impactor_momentum_per_area_kg_m_s",
+                                        "peak_speed_m_s", "confining_pressure_pa",
+                                        options.peak_law_pressure)),
+       "_peak_momentum");
+  report(files);
+}
+
 CLI::App* add_plot_subcommand(CLI::App& plot, const char* name, const char* description,
                               PlotOptions& options, const char* default_output) {
   CLI::App* command = plot.add_subcommand(name, description);
@@ -123,6 +180,21 @@ void setup_plot(CLI::App& app) {
       "CSV of measured points: a DEM summary (columns stable_pressure_pa, wave_speed_m_s) "
       "or any CSV with pressure_pa and wave_speed_m_s");
   w->callback([wave]() { run_plot_wave_speed(*wave); });
+
+  auto laws = std::make_shared<LawsPlotOptions>();
+  CLI::App* l = add_plot_subcommand(
+      *plot, "laws",
+      "The power laws fitted to DEM runs: P_i (Pa) against v_c (m/s) over the compressions, U_p "
+      "(m/s) against E* (J/m^2) and M* (kg/(m s)) over the pulses at --peak-law-pressure, each "
+      "with the law of --calibration and of --reference; three figures <output>_*.",
+      *laws, "figures/dem_laws");
+  l->add_option("--data", laws->data, "DEM summary CSV (impact dem analyze / sweep)")->required();
+  l->add_option("--reference", laws->reference, "Calibration to compare with")
+      ->capture_default_str();
+  l->add_option("--peak-law-pressure", laws->peak_law_pressure,
+                "Confining pressure [Pa] of the pulses the U_p laws are fitted to")
+      ->capture_default_str();
+  l->callback([laws]() { run_plot_laws(*laws); });
 
   auto uncertainty = std::make_shared<UncertaintyPlotOptions>();
   CLI::App* u = add_plot_subcommand(

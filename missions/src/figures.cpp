@@ -166,61 +166,133 @@ std::vector<std::string> plot_escape_curves(const std::vector<CaseCurve>& curves
   return render(body, output_base, formats);
 }
 
-MeasuredWaveSpeed read_wave_speed_csv(const std::string& path) {
+namespace {
+
+// The cells of one CSV line.
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream row(line);
+  std::string cell;
+  while (std::getline(row, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// Reads the rows of `path` whose named columns are all non-empty; `columns`
+// lists, for each wanted value, the header names accepted for it (the first
+// found wins). Every kept value must be a positive finite number.
+std::vector<std::vector<double>> read_csv_columns(
+    const std::string& path, const std::vector<std::vector<std::string>>& columns,
+    const std::string& description) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": no such file");
   std::string line;
-  std::vector<std::string> header;
-  MeasuredWaveSpeed measured;
-  int pressure_column = -1, speed_column = -1, line_number = 0;
+  std::vector<int> index(columns.size(), -1);
+  bool have_header = false;
+  std::vector<std::vector<double>> values(columns.size());
+  int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    if (header.empty()) {
-      header = cells;
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        // A DEM summary (dem/experiments) names the stable pressure P_s = P_c + P_i,
-        // the pressure of the v_w law; any other table may call it pressure_pa.
-        if (cells[i] == "stable_pressure_pa" ||
-            (cells[i] == "pressure_pa" && pressure_column < 0)) {
-          pressure_column = static_cast<int>(i);
+    const std::vector<std::string> cells = csv_cells(line);
+    if (!have_header) {
+      have_header = true;
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        for (const std::string& name : columns[c]) {
+          const auto found = std::find(cells.begin(), cells.end(), name);
+          if (found != cells.end()) {
+            index[c] = static_cast<int>(found - cells.begin());
+            break;
+          }
         }
-        if (cells[i] == "wave_speed_m_s") speed_column = static_cast<int>(i);
-      }
-      if (pressure_column < 0 || speed_column < 0) {
-        throw InputError(path +
-                         ": the header must name the columns pressure_pa and "
-                         "wave_speed_m_s");
+        if (index[c] < 0) throw InputError(path + ": the header must name " + description);
       }
       continue;
     }
-    const auto number = [&](int column) {
+    if (static_cast<int>(cells.size()) <= *std::max_element(index.begin(), index.end())) {
+      throw InputError(fmt::format("{}:{}: too few columns", path, line_number));
+    }
+    bool complete = true;
+    for (const int c : index) complete = complete && !cells[static_cast<std::size_t>(c)].empty();
+    if (!complete) continue;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const std::string& text = cells[static_cast<std::size_t>(index[c])];
       char* end = nullptr;
-      const std::string& text = cells.at(static_cast<std::size_t>(column));
       const double value = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || !std::isfinite(value) || value <= 0.0) {
         throw InputError(
             fmt::format("{}:{}: expected a positive number, got '{}'", path, line_number, text));
       }
-      return value;
-    };
-    if (static_cast<int>(cells.size()) <= std::max(pressure_column, speed_column)) {
-      throw InputError(fmt::format("{}:{}: too few columns", path, line_number));
+      values[c].push_back(value);
     }
-    // Rows without both values (a DEM summary's pulse runs) are not compression runs.
-    if (cells[static_cast<std::size_t>(pressure_column)].empty() ||
-        cells[static_cast<std::size_t>(speed_column)].empty()) {
-      continue;
-    }
-    measured.pressure_pa.push_back(number(pressure_column));
-    measured.wave_speed_m_s.push_back(number(speed_column));
   }
-  if (measured.pressure_pa.empty()) throw InputError(path + ": no row with both values");
-  return measured;
+  if (values.front().empty()) throw InputError(path + ": no row with " + description);
+  return values;
+}
+
+}  // namespace
+
+MeasuredWaveSpeed read_wave_speed_csv(const std::string& path) {
+  // A DEM summary (dem/experiments) names the stable pressure P_s = P_c + P_i,
+  // the pressure of the v_w law; any other table may call it pressure_pa.
+  // Rows without both values (a DEM summary's pulse runs) are skipped.
+  const auto values =
+      read_csv_columns(path, {{"stable_pressure_pa", "pressure_pa"}, {"wave_speed_m_s"}},
+                       "the columns pressure_pa and wave_speed_m_s");
+  return {values[0], values[1]};
+}
+
+MeasuredPoints read_csv_points(const std::string& path, const std::string& x_column,
+                               const std::string& y_column, const std::string& filter_column,
+                               double filter_value) {
+  std::vector<std::vector<std::string>> columns{{x_column}, {y_column}};
+  if (!filter_column.empty()) columns.push_back({filter_column});
+  const std::string description = "the columns " + x_column + " and " + y_column +
+                                  (filter_column.empty() ? "" : " and " + filter_column);
+  const auto values = read_csv_columns(path, columns, description);
+  MeasuredPoints points;
+  for (std::size_t k = 0; k < values[0].size(); ++k) {
+    if (!filter_column.empty() && std::abs(values[2][k] / filter_value - 1.0) > 1e-6) continue;
+    points.x.push_back(values[0][k]);
+    points.y.push_back(values[1][k]);
+  }
+  if (points.x.empty()) {
+    throw InputError(fmt::format("{}: no row with {} = {:g}", path, filter_column, filter_value));
+  }
+  return points;
+}
+
+std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
+                                        const std::string& output_base,
+                                        const std::vector<FigureFormat>& formats) {
+  const auto [x_low, x_high] =
+      std::minmax_element(figure.measured.x.begin(), figure.measured.x.end());
+  // Half a decade beyond the points on each side.
+  const double x_min = *x_low / std::sqrt(10.0), x_max = *x_high * std::sqrt(10.0);
+  std::string body = datablock("measured", figure.measured.x, figure.measured.y);
+  std::vector<std::string> items;
+  const auto law_item = [&](const scaling::PowerLaw& law, const std::string& label,
+                            const char* style) {
+    return fmt::format(
+        "{:.10g} * x**{:.10g} with lines {} title {} noenhanced", law.coefficient, law.exponent,
+        style, quoted(fmt::format("{}: {:.4g} x^{:.3g}", label, law.coefficient, law.exponent)));
+  };
+  items.push_back(law_item(figure.fitted, figure.fitted_label, "lw 2 lc rgb 'dark-red'"));
+  items.push_back(law_item(figure.reference, figure.reference_label, "lw 2 dt 2 lc rgb 'navy'"));
+  items.push_back("$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'measured'");
+  body += fmt::format(
+      "set logscale xy\n"
+      "set xrange [{:g}:{:g}]\n"
+      "set samples 200\n"
+      "set grid xtics ytics mxtics mytics lc rgb 'gray85'\n"
+      "set xlabel {} noenhanced\n"
+      "set ylabel {} noenhanced\n"
+      "set title {} noenhanced\n"
+      "set key left top box opaque\n",
+      x_min, x_max, quoted(figure.x_label), quoted(figure.y_label),
+      quoted(figure.title + " (" + figure.law_text + ")"));
+  body += plot_list(items);
+  return render(body, output_base, formats);
 }
 
 std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration,

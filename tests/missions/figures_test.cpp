@@ -81,6 +81,43 @@ TEST(Figures, WaveSpeedWithMeasuredPoints) {
   }
 }
 
+TEST(Figures, PowerLawPointsFilteredByConfiningPressure) {
+  const std::string csv = testing::temp_path("impact_figures_pulses.csv");
+  {
+    std::ofstream out(csv);
+    // A DEM summary's pulses at two confining pressures and a compression,
+    // which has no U_p; the last cell of a row may be empty.
+    out << "id,confining_pressure_pa,impactor_energy_per_area_j_m2,peak_speed_m_s,loss\n"
+           "a,10,1.5,250,0.9\nb,10,6,290,\nc,100,1.5,300,0.9\nd,10,,,\n";
+  }
+  const MeasuredPoints points = read_csv_points(csv, "impactor_energy_per_area_j_m2",
+                                                "peak_speed_m_s", "confining_pressure_pa", 10.0);
+  EXPECT_EQ(points.x, (std::vector<double>{1.5, 6.0}));
+  EXPECT_EQ(points.y, (std::vector<double>{250.0, 290.0}));
+  EXPECT_THAT(testing::input_error([&] {
+                read_csv_points(csv, "impactor_energy_per_area_j_m2", "peak_speed_m_s",
+                                "confining_pressure_pa", 1000.0);
+              }),
+              HasSubstr("confining_pressure_pa = 1000"));
+  PowerLawFigure figure;
+  figure.title = "Speed of the energy peak";
+  figure.law_text = "U_p = k E*^alpha";
+  figure.x_label = "E*";
+  figure.y_label = "U_p";
+  figure.fitted = {230.0, 0.1};
+  figure.reference = scaling::peak_speed_energy_law(testing::paper_calibration());
+  figure.fitted_label = "ours";
+  figure.reference_label = "paper";
+  figure.measured = points;
+  const std::vector<std::string> files =
+      plot_power_law(figure, output_base("power_law"), {FigureFormat::kSvg});
+  const std::string svg = testing::read_text(files.at(0));
+  expect_svg(files[0]);
+  for (const char* label : {"ours: 230 x^0.1", "paper: 236.7 x^0.11", "measured"}) {
+    EXPECT_THAT(svg, HasSubstr(label));
+  }
+}
+
 TEST(Figures, UncertaintyDistributionsNameEveryCase) {
   std::vector<UncertaintyResult> results;
   for (const char* id : {"philae-67p", "hayabusa-itokawa"}) {

@@ -13,7 +13,11 @@
 //     CSV (a DEM summary) when given;
 //   - lofting-radius distributions: the empirical cumulative distribution of
 //     each case's Monte Carlo lofting radii (log R axis; a curve starts at
-//     the fraction of samples with no lofting).
+//     the fraction of samples with no lofting);
+//   - a power law y = k x^m (the paper's P_i law and U_p laws), log-log:
+//     measured points from a CSV (a DEM summary), the law fitted to them (a
+//     calibration) and the same law from a reference calibration (the
+//     paper's).
 #pragma once
 
 #include <string>
@@ -22,6 +26,7 @@
 #include "impact/missions/curves_io.hpp"
 #include "impact/missions/uncertainty.hpp"
 #include "impact/scaling/calibration.hpp"
+#include "impact/scaling/power_law.hpp"
 
 namespace impact::missions {
 
@@ -50,6 +55,28 @@ std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration
                                          const MeasuredWaveSpeed* measured,
                                          const std::string& output_base,
                                          const std::vector<FigureFormat>& formats);
+
+// Positive (x, y) pairs from a CSV's columns named x_column and y_column
+// (header row; '#' lines skipped; rows with either cell empty skipped, as a
+// DEM summary leaves a compression's U_p empty). With filter_column, only the
+// rows whose value there equals filter_value (relative 1e-6) are kept.
+struct MeasuredPoints {
+  std::vector<double> x, y;
+};
+MeasuredPoints read_csv_points(const std::string& path, const std::string& x_column,
+                               const std::string& y_column, const std::string& filter_column = "",
+                               double filter_value = 0.0);
+
+struct PowerLawFigure {
+  std::string title, x_label, y_label;
+  std::string law_text;  // e.g. "P_i = k v_c^m"
+  scaling::PowerLaw fitted, reference;
+  std::string fitted_label, reference_label;
+  MeasuredPoints measured;
+};
+std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
+                                        const std::string& output_base,
+                                        const std::vector<FigureFormat>& formats);
 
 std::vector<std::string> plot_uncertainty(const std::vector<UncertaintyResult>& results,
                                           const std::string& output_base,
