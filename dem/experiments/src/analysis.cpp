@@ -47,13 +47,19 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
   const double t0 = run.parameters.start_time;
   const double highest =
       top >= options.skip_top ? run.grid.centre(top - options.skip_top) : run.grid.centre(0);
+  // The grains on the bottom wall never follow the piston, so the front,
+  // interpolated between slice centres, never passes the bottom slice's
+  // centre: it has reached the bottom once it is within one slice of it.
+  const double bottom = run.grid.centre(0) + run.grid.thickness;
   std::vector<std::size_t> counted;
   for (std::size_t s = 1; s < run.samples.size(); ++s) {
     const Sample& sample = run.samples[s];
     const std::optional<double> y =
         front_height(sample.mean_vertical_velocity, run.grid, top, v_c, options.velocity_fraction);
     if (!y) continue;
-    if (*y <= run.grid.centre(0)) break;  // reached the bottom: reflections follow
+    if (*y <= bottom) break;  // reached the bottom: reflections follow
+    // A front that jumps up by more than a slice is the reflection's.
+    if (!out.front_height.empty() && *y > out.front_height.back() + run.grid.thickness) break;
     if (*y > highest) continue;
     out.front_time.push_back(sample.time - t0);
     out.front_height.push_back(*y);

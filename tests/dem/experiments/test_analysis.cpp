@@ -83,6 +83,30 @@ TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
   }
 }
 
+// As in a real column, the grains on the bottom wall never follow the
+// piston, and once the front arrives a reflection brings the grains to rest
+// from the bottom up (a front rising at v_w). The interpolated front then
+// never passes the bottom slice's centre and afterwards climbs: samples stop
+// counting when the front is within one slice of the bottom, so v_w is the
+// incoming 50 m/s to rounding, not a mix with the rising reflection.
+TEST(CompressionAnalysis, StopsAtTheBottomWallBeforeTheReflection) {
+  const double v_c = 0.1, v_w = 50.0, arrival = 0.48 / v_w;
+  RunRecord run =
+      synthetic_run("compression", 400, 5e-5, [&](const SliceGrid& g, Sample& s, double t) {
+        const double front = 0.48 - v_w * t, reflected = v_w * (t - arrival);
+        for (std::size_t k = 0; k < g.count; ++k) {
+          const double u = std::clamp((g.centre(k) - front) / 0.1 + 0.5, 0.0, 1.0);
+          const bool at_rest = k == 0 || (t > arrival && g.centre(k) < reflected);
+          s.mean_vertical_velocity[k] = at_rest ? 0.0 : -v_c * u;
+        }
+      });
+  run.parameters.piston_speed = v_c;
+  const CompressionResult r = analyze_compression(run);
+  ASSERT_GE(r.front_time.size(), 50u);
+  EXPECT_NEAR(r.wave_speed, v_w, 1e-6);
+  for (const double t : r.front_time) EXPECT_LT(t, arrival);
+}
+
 // No motion at all: no front speed, no stable pressure.
 TEST(CompressionAnalysis, NoFrontGivesNaN) {
   RunRecord run = synthetic_run("compression", 20, 5e-5, [](const SliceGrid&, Sample&, double) {});

@@ -14,7 +14,10 @@
 // rise). Samples count while the front lies between the centre of the
 // bottom slice and the centre of the slice `skip_top` slices below the top
 // one (the start-up next to the piston is left out) and until the front
-// first reaches the bottom slice (later samples see the reflection). v_w is
+// first comes within one slice of the bottom slice's centre (the grains on
+// the wall do not follow the piston, so the interpolated front never passes
+// that centre) or jumps up by more than a slice between samples (later
+// samples see the reflection). v_w is
 // minus the slope of a least-squares line through the front heights
 // against time, its uncertainty the slope's standard error.
 // "Once the wavefront has passed, P_yy stops changing ... a 'stable
