@@ -383,7 +383,12 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
       steps_left -= steps_of(run);
       continue;
     }
-    if (options.worker && (!claim_run(sweep, run) || is_complete_run(run_path(sweep, run)))) {
+    if (options.worker && !claim_run(sweep, run)) {
+      steps_left -= steps_of(run);
+      continue;
+    }
+    if (options.worker && is_complete_run(run_path(sweep, run))) {
+      std::filesystem::remove(claim_path(sweep, run));  // ours, just made: nothing to do
       steps_left -= steps_of(run);
       continue;
     }

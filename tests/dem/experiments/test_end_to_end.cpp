@@ -1,15 +1,9 @@
 // The whole pipeline on a reduced column: prepare, compress, pulse,
 // analyze, calibrate.
 //
-// 400 spheres (2-3 cm) in the paper's 15 x 15 cm box make a column about
-// 0.26 m high (5 populated slices of 5 cm) instead of 1.77 m. To keep the
-// suite well under a minute even under AddressSanitizer, the grains are
-// 1000 times softer than basalt (Y = 7.8e7 Pa: Hertz contact times grow by
-// 1000^(2/5) = 16, so dt = 1e-5 s for settling and runs), the stages are
-// short, the confining pressures 1 and 5 kPa (each one settling stage from
-// the column's ~6 kPa weight; lower pressures take longer to settle), the
-// grains settle with their run friction, and the paper's 0.5 s wait is
-// 5 ms. The checks are physical, not the paper's numbers: a front speed
+// The column is tests/dem/reduced_column.hpp's (400 spheres, about 0.26 m
+// high, grains 1000 times softer than basalt, dt = 1e-5 s), settled at 1 and
+// 5 kPa. The checks are physical, not the paper's numbers: a front speed
 // that is positive, finite and larger at the higher confining pressure and
 // at the higher piston speed, energy lost between 0 and 1, the bottom-wall
 // and piston pressures equal to the applied one within 1% (statics; the
@@ -31,6 +25,7 @@
 #include "impact/dem/experiments/summary.hpp"
 #include "impact/dem/experiments/sweep.hpp"
 #include "impact/scaling/calibration.hpp"
+#include "reduced_column.hpp"
 
 namespace impact::dem::experiments {
 namespace {
@@ -44,26 +39,7 @@ class ReducedColumn : public ::testing::Test {
         (std::filesystem::temp_directory_path() / ("impact_dem_e2e_" + std::to_string(::getpid())))
             .string());
     std::filesystem::remove_all(*dir_);
-    PreparationSpec spec;
-    spec.column.count = 400;
-    spec.column.seed = 3;
-    spec.column.max_fall_time = 0.35;
-    spec.column.max_stage_time = 0.2;
-    spec.column.settled_energy = 3e-9;
-    spec.column.settle_drag = 2.0;
-    spec.settle_friction = 0.5;
-    spec.pressures = {kLow, kHigh};
-    spec.low_pressure_time_step = spec.high_pressure_time_step = 1e-5;
-    spec.criterion.kinetic_energy_per_sphere = 3e-9;
-    spec.criterion.max_time = 0.2;
-    spec.criterion.min_time = 0.005;
-    spec.criterion.check_every = 500;
-    spec.criterion.piston_drag = 300.0;
-    spec.relax_time = 0.005;
-    spec.run.material.youngs_modulus = 7.8e7;
-    spec.run.time_step = 1e-5;
-    spec.run.gravity = Vec3::Zero();
-    spec.run.threads = 1;
+    const PreparationSpec spec = testing::reduced_column({kLow, kHigh});
     samples_ = new std::vector<PreparedSample>(prepare_samples(spec, *dir_, build_provenance()));
     spec_ = new PreparationSpec(spec);
   }
@@ -239,6 +215,8 @@ void check_sweep_workers(const std::string* dir_) {
   EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 1u) << log.str();
   EXPECT_TRUE(is_complete_run(run_path(sweep, sweep.runs[0])));
   EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 0u) << log.str();
+  // A worker that finds a run complete after claiming it leaves no claim.
+  EXPECT_EQ(clear_claims(sweep), 0u);
 }
 
 // One test, so that the column is prepared once per process (CTest runs
