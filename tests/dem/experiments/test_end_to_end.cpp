@@ -18,6 +18,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dem/reduced_column.hpp"
 #include "impact/dem/checkpoint.hpp"
 #include "impact/dem/experiments/calibration_writer.hpp"
 #include "impact/dem/experiments/experiment.hpp"
@@ -25,7 +26,6 @@
 #include "impact/dem/experiments/summary.hpp"
 #include "impact/dem/experiments/sweep.hpp"
 #include "impact/scaling/calibration.hpp"
-#include "reduced_column.hpp"
 
 namespace impact::dem::experiments {
 namespace {

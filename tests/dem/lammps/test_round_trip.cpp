@@ -1,7 +1,7 @@
 // Export -> LAMMPS -> import on a reduced column, against the project's
 // engine on the same start.
 //
-// The column of tests/dem/experiments/test_end_to_end.cpp: 400 spheres of
+// The reduced column of tests/dem/reduced_column.hpp: 400 spheres of
 // 2-3 cm, 15 x 15 cm, about 0.26 m high, grains 1000 times softer than
 // basalt (Y = 7.8e7 Pa, so dt = 1e-5 s), settled at 1 kPa. export_lammps
 // writes it for LAMMPS and, with the same tiled-and-springless state, a
@@ -45,6 +45,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "dem/reduced_column.hpp"
 #include "impact/dem/experiments/experiment.hpp"
 #include "impact/dem/experiments/preparation.hpp"
 #include "impact/dem/experiments/summary.hpp"
@@ -70,27 +71,7 @@ class LammpsRoundTrip : public ::testing::Test {
                             ("impact_dem_lammps_" + std::to_string(::getpid())))
                                .string());
     std::filesystem::remove_all(*dir_);
-    ex::PreparationSpec spec;
-    spec.column.count = 400;
-    spec.column.seed = 3;
-    spec.column.max_fall_time = 0.35;
-    spec.column.max_stage_time = 0.2;
-    spec.column.settled_energy = 3e-9;
-    spec.column.settle_drag = 2.0;
-    spec.settle_friction = 0.5;
-    spec.pressures = {kPressure};
-    spec.low_pressure_time_step = spec.high_pressure_time_step = 1e-5;
-    spec.criterion.kinetic_energy_per_sphere = 3e-9;
-    spec.criterion.max_time = 0.2;
-    spec.criterion.min_time = 0.005;
-    spec.criterion.check_every = 500;
-    spec.criterion.piston_drag = 300.0;
-    spec.relax_time = 0.005;
-    spec.run.material.youngs_modulus = 7.8e7;
-    spec.run.time_step = 1e-5;
-    spec.run.gravity = Vec3::Zero();
-    spec.run.threads = 1;
-    ex::prepare_samples(spec, *dir_, build_provenance());
+    ex::prepare_samples(dem::testing::reduced_column({kPressure}), *dir_, build_provenance());
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);
