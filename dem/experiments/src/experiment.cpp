@@ -20,26 +20,24 @@ std::string to_string(ExperimentKind kind) {
   return kind == ExperimentKind::kCompression ? "compression" : "pulse";
 }
 
-namespace {
-
-RunParameters parameters_of(const Simulation& sim, const ExperimentSpec& spec,
-                            const std::string& sample) {
+RunParameters run_parameters(const ExperimentSpec& spec, const std::string& sample,
+                             const System& system, const SimulationParams& params) {
   RunParameters p;
   p.id = spec.id;
   p.kind = to_string(spec.kind);
   p.sample = sample;
-  const Box& box = sim.system().box;
-  const Piston& piston = sim.piston();
+  const Box& box = system.box;
+  Piston piston = system.piston;
+  if (spec.piston_thickness > 0.0) piston.thickness = spec.piston_thickness;
   p.confining_pressure = -piston.applied_force / box.area();
   p.piston_speed = spec.piston_speed;
   p.piston_thickness = piston.thickness;
   p.piston_density = piston.density;
   p.piston_mass = piston.mass(box);
   p.box_area = box.area();
-  p.sphere_count = static_cast<double>(sim.spheres().size());
-  const SimulationParams& params = sim.params();
-  p.time_step = params.time_step;
-  p.restitution = params.contact.restitution;
+  p.sphere_count = static_cast<double>(system.spheres.size());
+  p.time_step = spec.time_step;
+  p.restitution = spec.restitution;
   p.reference_speed = params.contact.reference_speed;
   p.friction = params.contact.friction;
   p.tangential_stiffness_ratio = params.contact.tangential_stiffness_ratio;
@@ -48,13 +46,13 @@ RunParameters parameters_of(const Simulation& sim, const ExperimentSpec& spec,
   p.grain_density = params.material.density;
   p.duration = spec.duration;
   p.sample_interval = spec.sample_interval;
-  p.start_time = sim.time();
+  p.start_time = system.time;
   p.slice_thickness = spec.slice_thickness;
   p.initial_height = piston.y;
   return p;
 }
 
-void validate(const ExperimentSpec& spec) {
+void validate_experiment(const ExperimentSpec& spec) {
   require(spec.piston_speed > 0.0 && std::isfinite(spec.piston_speed),
           "piston speed must be positive (it is applied downwards), got " +
               describe(spec.piston_speed));
@@ -66,12 +64,10 @@ void validate(const ExperimentSpec& spec) {
   require(spec.restitution > 0.0 && spec.restitution <= 1.0, "restitution must lie in (0, 1]");
 }
 
-}  // namespace
-
 RunRecord run_experiment(const std::string& sample, const ExperimentSpec& spec,
                          const std::string& output, const Provenance& provenance,
                          const std::function<void(const Progress&)>& progress) {
-  validate(spec);
+  validate_experiment(spec);
   const std::string partial = output + ".partial";
   const std::string state = output + ".state.h5";
   const auto steps_per_sample =
@@ -106,7 +102,7 @@ RunRecord run_experiment(const std::string& sample, const ExperimentSpec& spec,
     } else {
       start.kick_piston(-spec.piston_speed);
     }
-    record.parameters = parameters_of(start, spec, sample);
+    record.parameters = run_parameters(spec, sample, start.system(), start.params());
     record.grid =
         SliceGrid::covering(start.piston().y, spec.slice_thickness, start.system().box.area());
     record.samples.push_back(measure(start, record.grid));

@@ -44,16 +44,8 @@ std::string brief(double v) {
 
 void validate(const ExportSpec& spec) {
   const ex::ExperimentSpec& e = spec.experiment;
-  require(
-      e.piston_speed > 0.0 && std::isfinite(e.piston_speed),
-      "piston speed must be positive (it is applied downwards), got " + describe(e.piston_speed));
-  require(e.piston_thickness >= 0.0, "piston thickness must be >= 0 (0: the sample's)");
-  require(e.duration > 0.0, "run duration must be positive");
-  require(e.sample_interval > 0.0, "sample interval must be positive");
-  require(e.time_step > 0.0 && e.time_step <= e.sample_interval,
-          "time step must be positive and at most the sample interval");
+  ex::validate_experiment(e);
   require(e.slice_thickness > 0.0, "slice thickness must be positive");
-  require(e.restitution > 0.0 && e.restitution <= 1.0, "restitution must lie in (0, 1]");
   require(spec.tile_x >= 1 && spec.tile_z >= 1, "tile counts must be at least 1");
   require(spec.radius_types >= 1 && spec.radius_types <= 64,
           "radius types must lie in 1 ... 64, got " + std::to_string(spec.radius_types));
@@ -391,32 +383,10 @@ ExportResult export_lammps(const std::string& sample, const ExportSpec& spec,
   ExportResult result;
   result.directory = directory;
   ex::RunParameters& p = result.parameters;
+  p = ex::run_parameters(e, sample, system, params);
+  if (e.id.empty()) p.id = std::filesystem::path(directory).filename().string();
   const Box& box = system.box;
-  Piston piston = system.piston;
-  if (e.piston_thickness > 0.0) piston.thickness = e.piston_thickness;
-  p.id = e.id.empty() ? std::filesystem::path(directory).filename().string() : e.id;
-  p.kind = ex::to_string(e.kind);
-  p.sample = sample;
-  p.confining_pressure = -piston.applied_force / box.area();
-  p.piston_speed = e.piston_speed;
-  p.piston_thickness = piston.thickness;
-  p.piston_density = piston.density;
-  p.piston_mass = piston.mass(box);
-  p.box_area = box.area();
-  p.sphere_count = static_cast<double>(system.spheres.size());
-  p.time_step = e.time_step;
-  p.restitution = e.restitution;
-  p.reference_speed = params.contact.reference_speed;
-  p.friction = params.contact.friction;
-  p.tangential_stiffness_ratio = params.contact.tangential_stiffness_ratio;
-  p.youngs_modulus = params.material.youngs_modulus;
-  p.poisson_ratio = params.material.poisson_ratio;
-  p.grain_density = params.material.density;
-  p.duration = e.duration;
-  p.sample_interval = e.sample_interval;
-  p.start_time = system.time;
-  p.slice_thickness = e.slice_thickness;
-  p.initial_height = piston.y;
+  const Piston& piston = system.piston;
   result.grid = ex::SliceGrid::covering(piston.y, e.slice_thickness, box.area());
   result.spheres = system.spheres.size();
   result.steps_per_sample =

@@ -26,6 +26,8 @@
 #include <string>
 
 #include "impact/dem/experiments/run_file.hpp"
+#include "impact/dem/simulation.hpp"
+#include "impact/dem/system.hpp"
 #include "impact/support/provenance.hpp"
 
 namespace impact::dem::experiments {
@@ -59,6 +61,25 @@ struct Progress {
   double steps_per_second = 0.0;
   double eta_seconds = 0.0;  // wall-clock, this run
 };
+
+// InputError unless `spec` describes a run: piston speed positive and
+// finite, piston thickness >= 0, duration and sample interval positive, time
+// step positive and at most the sample interval, restitution in (0, 1]. (The
+// slice thickness is checked where the slices are made, SliceGrid::covering.)
+// run_experiment calls it first; so does the LAMMPS exporter (dem/lammps/).
+void validate_experiment(const ExperimentSpec& spec);
+
+// The parameters a run file records for `spec` started from `sample` (the
+// checkpoint's path), whose state is `system` with `params`: the spec's id,
+// kind, speed, time step, restitution, duration, sample interval and slice
+// thickness; the piston as the spec sets it (its thickness when > 0, the
+// system's density), its mass and the confining pressure of its applied
+// force; the box area, sphere count, start time and piston height of
+// `system`; the rest of the contact law and the material of `params`. Used
+// by run_experiment and by the LAMMPS exporter (dem/lammps/), so that both
+// run files say the same.
+RunParameters run_parameters(const ExperimentSpec& spec, const std::string& sample,
+                             const System& system, const SimulationParams& params);
 
 // Runs `spec` from the sample checkpoint and writes the run file `output`
 // (and returns its record). `progress` is called about once per second.
