@@ -14,6 +14,7 @@
 #include "command_registry.hpp"
 #include "commands.hpp"
 #include "dem_lammps.hpp"
+#include "dem_options.hpp"
 #include "impact/dem/experiments/calibration_writer.hpp"
 #include "impact/dem/experiments/experiment.hpp"
 #include "impact/dem/experiments/preparation.hpp"
@@ -125,14 +126,7 @@ void setup_run(CLI::App& parent) {
       ->required();
   command->add_option("--output", options->output, "Run file to write (.h5)")->required();
   command->add_option("--kind", options->kind, "compression or pulse")->capture_default_str();
-  command->add_option("--speed", s.piston_speed, "Downward piston speed [m/s]")->required();
-  command->add_option("--piston-thickness", s.piston_thickness,
-                      "Piston thickness [m] (0: the sample's, 4 cm)");
-  command->add_option("--duration", s.duration, "Data collected [s]")->capture_default_str();
-  command->add_option("--time-step", s.time_step, "dt [s]")->capture_default_str();
-  command->add_option("--restitution", s.restitution, "e during the run")->capture_default_str();
-  command->add_option("--sample-interval", s.sample_interval, "[s]")->capture_default_str();
-  command->add_option("--slice-thickness", s.slice_thickness, "[m]")->capture_default_str();
+  add_experiment_options(*command, s);
   command
       ->add_option("--checkpoint-every", s.checkpoint_every,
                    "Wall-clock seconds between resume points (0: none)")

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dem_lammps.hpp"
+#include "dem_options.hpp"
 #include "impact/dem/experiments/summary.hpp"
 #include "impact/dem/lammps/cluster.hpp"
 #include "impact/dem/lammps/compare.hpp"
@@ -116,14 +117,7 @@ void setup_export(CLI::App& parent) {
   command->add_option("--output-dir", options->output_dir, "Folder for the LAMMPS files")
       ->required();
   command->add_option("--kind", options->kind, "compression or pulse")->capture_default_str();
-  command->add_option("--speed", s.piston_speed, "Downward piston speed [m/s]")->required();
-  command->add_option("--piston-thickness", s.piston_thickness,
-                      "Piston thickness [m] (0: the sample's, 4 cm)");
-  command->add_option("--duration", s.duration, "Data collected [s]")->capture_default_str();
-  command->add_option("--time-step", s.time_step, "dt [s]")->capture_default_str();
-  command->add_option("--restitution", s.restitution, "e during the run")->capture_default_str();
-  command->add_option("--sample-interval", s.sample_interval, "[s]")->capture_default_str();
-  command->add_option("--slice-thickness", s.slice_thickness, "[m]")->capture_default_str();
+  add_experiment_options(*command, s);
   command->add_option("--id", s.id, "Run id (default: the folder's name)");
   command->add_option("--tile", options->tile, "Copies of the periodic sample along x,z: NX,NZ")
       ->capture_default_str();
