@@ -31,12 +31,6 @@ namespace {
 
 namespace ex = impact::dem::experiments;
 
-Provenance dem_provenance() {
-  Provenance provenance = command_provenance(ModelOptions{});
-  provenance.inputs.clear();
-  return provenance;
-}
-
 // --- prepare -----------------------------------------------------------------
 
 struct PrepareOptions {

@@ -21,12 +21,6 @@ namespace {
 namespace ex = impact::dem::experiments;
 namespace lm = impact::dem::lammps;
 
-Provenance lammps_provenance() {
-  Provenance provenance = command_provenance(ModelOptions{});
-  provenance.inputs.clear();
-  return provenance;
-}
-
 void print_run(const ex::RunRecord& record, const std::string& output) {
   const ex::RunSummary row = ex::summarise_run(record, output);
   std::cout << "wrote " << output << " (" << record.samples.size() << " samples, "
@@ -66,7 +60,7 @@ void run_export(ExportOptions options) {
   if (options.spec.experiment.id.empty()) {
     options.spec.experiment.id = std::filesystem::path(options.output_dir).filename().string();
   }
-  Provenance provenance = lammps_provenance();
+  Provenance provenance = dem_provenance();
   provenance.inputs.emplace_back("sample", options.sample);
   const lm::ExportResult r =
       lm::export_lammps(options.sample, options.spec, options.output_dir, provenance);
@@ -93,7 +87,7 @@ void run_export(ExportOptions options) {
   print_timing(lm::run_lmp(options.output_dir, options.runner));
   if (!options.output.empty()) {
     const lm::ImportResult imported =
-        lm::import_lammps_run(options.output_dir, options.output, lammps_provenance());
+        lm::import_lammps_run(options.output_dir, options.output, dem_provenance());
     print_run(imported.record, options.output);
   }
 }
@@ -147,7 +141,7 @@ struct ImportOptions {
 };
 
 void run_import(const ImportOptions& options) {
-  Provenance provenance = lammps_provenance();
+  Provenance provenance = dem_provenance();
   const lm::ImportResult r = lm::import_lammps_run(options.directory, options.output, provenance);
   print_run(r.record, options.output);
   if (r.record.complete) print_timing(r.timing);
@@ -194,7 +188,7 @@ void run_compare(const CompareOptions& options) {
               << "%\n";
   }
   if (!options.csv.empty()) {
-    lm::write_profile_csv(options.csv, a, na, b, nb, options.profiles, lammps_provenance());
+    lm::write_profile_csv(options.csv, a, na, b, nb, options.profiles, dem_provenance());
     std::cout << "wrote " << options.csv << "\n";
   }
 }

@@ -1,5 +1,7 @@
 #include "dem_options.hpp"
 
+#include "commands.hpp"
+
 namespace impact::app {
 
 void add_experiment_options(CLI::App& command, dem::experiments::ExperimentSpec& spec) {
@@ -11,6 +13,12 @@ void add_experiment_options(CLI::App& command, dem::experiments::ExperimentSpec&
   command.add_option("--restitution", spec.restitution, "e during the run")->capture_default_str();
   command.add_option("--sample-interval", spec.sample_interval, "[s]")->capture_default_str();
   command.add_option("--slice-thickness", spec.slice_thickness, "[m]")->capture_default_str();
+}
+
+Provenance dem_provenance() {
+  Provenance provenance = command_provenance(ModelOptions{});
+  provenance.inputs.clear();
+  return provenance;
 }
 
 }  // namespace impact::app
