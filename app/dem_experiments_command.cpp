@@ -5,6 +5,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cerrno>
+#include <csignal>
+
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -266,14 +269,22 @@ struct SweepCommandOptions {
 
 // Starts `jobs` worker processes of this executable on the sweep (claim
 // files share the runs out; sweep.hpp) and waits for them all.
+// waitpid, retried when a signal interrupts it; false if the child failed.
+bool wait_for_worker(pid_t pid) {
+  int status = 0;
+  pid_t waited = 0;
+  do {
+    waited = waitpid(pid, &status, 0);
+  } while (waited < 0 && errno == EINTR);
+  return waited == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 void run_sweep_workers(const SweepCommandOptions& options) {
-  std::vector<std::string> args{"impact",
-                                "dem",
-                                "sweep",
-                                options.file,
-                                "--worker",
-                                "--threads",
-                                std::to_string(options.sweep.threads)};
+  // One OpenMP thread per worker unless asked otherwise: N workers of all
+  // the cores each would oversubscribe the machine.
+  const int threads = options.sweep.threads > 0 ? options.sweep.threads : 1;
+  std::vector<std::string> args{
+      "impact", "dem", "sweep", options.file, "--worker", "--threads", std::to_string(threads)};
   if (options.sweep.max_runs > 0) {
     args.push_back("--max-runs");
     args.push_back(std::to_string(options.sweep.max_runs));
@@ -285,15 +296,17 @@ void run_sweep_workers(const SweepCommandOptions& options) {
   for (int j = 0; j < options.jobs; ++j) {
     pid_t pid = 0;
     const int error = posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ);
-    if (error != 0)
-      throw InputError("cannot start a sweep worker: " + std::string(strerror(error)));
+    if (error != 0) {
+      // Stop the workers already started rather than leave them running.
+      for (const pid_t started : workers) kill(started, SIGTERM);
+      for (const pid_t started : workers) wait_for_worker(started);
+      throw InputError("cannot start a sweep worker: " + std::string(strerror(error)) +
+                       "; rerun to resume");
+    }
     workers.push_back(pid);
   }
   int failed = 0;
-  for (const pid_t pid : workers) {
-    int status = 0;
-    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
-  }
+  for (const pid_t pid : workers) failed += wait_for_worker(pid) ? 0 : 1;
   if (failed > 0) {
     throw InputError(std::to_string(failed) + " of " + std::to_string(options.jobs) +
                      " sweep workers failed (their messages are above); rerun to resume");

@@ -1,6 +1,7 @@
 #include "impact/dem/experiments/sweep.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <set>
@@ -316,7 +318,15 @@ bool prepare_sweep_samples(const Sweep& sweep, int threads, const Provenance& pr
 std::size_t clear_claims(const Sweep& sweep) {
   std::size_t removed = 0;
   for (const SweepRun& run : sweep.runs) {
-    if (std::filesystem::remove(claim_path(sweep, run))) ++removed;
+    const std::string path = claim_path(sweep, run);
+    // A claim holds its worker's process id: one whose process still runs
+    // (another sweep on the same runs) is live and kept.
+    std::ifstream in(path);
+    if (!in) continue;
+    long pid = 0;
+    if (in >> pid && pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0) continue;
+    in.close();
+    if (std::filesystem::remove(path)) ++removed;
   }
   return removed;
 }
@@ -406,18 +416,22 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
                      // A worker's ETA is its share's upper bound: other workers take some.
                      const double sweep_eta =
                          p.eta_seconds + (steps_left - steps_of(run)) / p.steps_per_second;
-                     log << (options.worker ? "" : "\r") << label.str() << "  t = " << std::fixed
-                         << std::setprecision(4) << p.simulated << "/" << p.duration << " s  "
-                         << std::setprecision(0) << p.steps_per_second << " steps/s  ETA run "
-                         << duration_text(p.eta_seconds) << ", sweep " << duration_text(sweep_eta)
-                         << (options.worker ? "\n" : "   ") << std::defaultfloat << std::flush;
+                     // One write per line: workers share stderr.
+                     std::ostringstream line;
+                     line << (options.worker ? "" : "\r") << label.str() << "  t = " << std::fixed
+                          << std::setprecision(4) << p.simulated << "/" << p.duration << " s  "
+                          << std::setprecision(0) << p.steps_per_second << " steps/s  ETA run "
+                          << duration_text(p.eta_seconds) << ", sweep " << duration_text(sweep_eta)
+                          << (options.worker ? "\n" : "   ");
+                     log << line.str() << std::flush;
                    });
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    log << (options.worker ? "" : "\r") << label.str() << "  done in " << duration_text(wall)
-        << " (" << std::setprecision(0) << std::fixed << steps_of(run) / wall << " steps/s)"
-        << std::defaultfloat << std::setprecision(6)
-        << (options.worker ? "\n" : "                              \n") << std::flush;
+    std::ostringstream line;
+    line << (options.worker ? "" : "\r") << label.str() << "  done in " << duration_text(wall)
+         << " (" << std::setprecision(0) << std::fixed << steps_of(run) / wall << " steps/s)"
+         << (options.worker ? "\n" : "                              \n");
+    log << line.str() << std::flush;
     if (options.worker) std::filesystem::remove(claim_path(sweep, run));
     steps_left -= steps_of(run);
     ++done;

@@ -217,6 +217,12 @@ void check_sweep_workers(const std::string* dir_) {
   EXPECT_EQ(run_sweep(sweep, worker, build_provenance(), log), 0u) << log.str();
   // A worker that finds a run complete after claiming it leaves no claim.
   EXPECT_EQ(clear_claims(sweep), 0u);
+  // A claim whose worker still runs (here: this process) is live and kept.
+  const std::string live = run_path(sweep, sweep.runs[1]) + ".claim";
+  std::ofstream(live) << ::getpid() << "\n";
+  EXPECT_EQ(clear_claims(sweep), 0u);
+  EXPECT_TRUE(std::filesystem::exists(live));
+  std::filesystem::remove(live);
 }
 
 // One test, so that the column is prepared once per process (CTest runs

@@ -158,13 +158,13 @@ inline ContactForce contact_force(double nx, double ny, double nz, double xi, do
   const double gamma = kTsujiDamping ? damping * std::sqrt(sqrt_xi) : damping * sqrt_xi;
   // f_n = max(0, f_e + f_d): the normal force never attracts
   const double fn_raw = f_elastic - gamma * vn;
-  const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
+  const double fn = fn_raw < 0.0 ? 0.0 : fn_raw;  // as `if (fn < 0) fn = 0`: a NaN stays NaN
 
   // Tangential spring: rotate the old elongation into the tangent plane,
   // keeping its length, then add v_t dt.
   double sx = spring_x, sy = spring_y, sz = spring_z;
   const double s2_old = sx * sx + sy * sy + sz * sz;
-  const double sn = sx * nx + sy * ny + sz * nz;
+  const double sn = s2_old > 0.0 ? sx * nx + sy * ny + sz * nz : 0.0;
   // Restore the length: |s_new|^2 = |s|^2 (1 - eps), eps = (s.n)^2 / |s|^2
   // (0 for a new spring, whose projection is zero anyway). A step turns the
   // normal by a tiny angle, so eps is usually ~1e-12 and 1 / sqrt(1 - eps)

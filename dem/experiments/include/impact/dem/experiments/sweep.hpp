@@ -98,7 +98,8 @@ std::size_t run_sweep(const Sweep& sweep, const SweepOptions& options, const Pro
 bool prepare_sweep_samples(const Sweep& sweep, int threads, const Provenance& provenance,
                            std::ostream& log);
 
-// Removes the claim files of the sweep's runs; returns how many there were.
+// Removes the claim files of the sweep's runs whose worker (the process id
+// the claim holds) no longer runs; returns how many it removed.
 std::size_t clear_claims(const Sweep& sweep);
 
 // The summary CSV of every complete run and, once all are complete, the
