@@ -92,6 +92,10 @@ void run_plot_uncertainty(const UncertaintyPlotOptions& options) {
 // against E* and against M* (the pulses at the peak-law pressure), each with
 // the law of --calibration (fitted to these runs) and of --reference.
 void run_plot_laws(const LawsPlotOptions& options) {
+  if (!(options.peak_law_pressure > 0.0)) {
+    throw InputError("--peak-law-pressure must be positive, got " +
+                     describe(options.peak_law_pressure));
+  }
   const std::vector<missions::FigureFormat> formats =
       missions::parse_figure_formats(options.figure_format);
   missions::find_gnuplot();

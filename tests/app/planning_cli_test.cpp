@@ -156,6 +156,9 @@ INSTANTIATE_TEST_SUITE_P(
                          "--porosity 0.4 --body vesta",
                          "unknown body 'vesta'"},
         BadPlanningInput{"plot curves --figure-format gif", "unknown figure format 'gif'"},
-        BadPlanningInput{"plot wave-speed --data /nonexistent.csv", "no such file"}));
+        BadPlanningInput{"plot wave-speed --data /nonexistent.csv", "no such file"},
+        BadPlanningInput{"plot laws --data /nonexistent.csv", "no such file"},
+        BadPlanningInput{"plot laws --data x.csv --peak-law-pressure -1",
+                         "--peak-law-pressure must be positive"}));
 
 }  // namespace
