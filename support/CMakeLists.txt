@@ -1,5 +1,6 @@
 # support: what every module shares and nothing physical: user-facing
-# errors, checked reading of TOML input files, HDF5 helpers and provenance.
+# errors, checked reading of TOML input files, CSV lines, HDF5 helpers and
+# provenance.
 set(build_info_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(impact_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
@@ -8,6 +9,7 @@ add_custom_target(impact_build_info
   COMMENT "Recording the git commit for provenance")
 
 add_library(impact_support
+  src/csv.cpp
   src/toml_reader.cpp
   src/hdf5_io.cpp
   src/provenance.cpp)

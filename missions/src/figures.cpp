@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "impact/scaling/wave_speed.hpp"
+#include "impact/support/csv.hpp"
 #include "impact/support/error.hpp"
 
 namespace impact::missions {
@@ -168,16 +169,6 @@ std::vector<std::string> plot_escape_curves(const std::vector<CaseCurve>& curves
 
 namespace {
 
-// The cells of one CSV line.
-std::vector<std::string> csv_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream row(line);
-  std::string cell;
-  while (std::getline(row, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 // Reads the rows of `path` whose named columns are all non-empty; `columns`
 // lists, for each wanted value, the header names accepted for it (the first
 // found wins). Every kept value must be a positive finite number.
@@ -194,7 +185,7 @@ std::vector<std::vector<double>> read_csv_columns(
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = csv_cells(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     if (!have_header) {
       have_header = true;
       for (std::size_t c = 0; c < columns.size(); ++c) {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "impact/support/csv.hpp"
 #include "impact/support/error.hpp"
 
 namespace impact::dem::experiments {
@@ -33,15 +33,6 @@ constexpr std::array<std::pair<const char*, Number>, 19> kNumbers{{
     {"loss_vs_grains", &RunSummary::loss_vs_grains},
     {"loss_vs_impactor", &RunSummary::loss_vs_impactor},
 }};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 }  // namespace
 
@@ -116,7 +107,7 @@ std::vector<RunSummary> read_summary_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     if (header.empty()) {
       header = cells;
       continue;
