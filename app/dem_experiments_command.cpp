@@ -98,18 +98,7 @@ void run_run(RunOptions options) {
   const ex::RunRecord record =
       ex::run_experiment(options.sample, options.spec, options.output, provenance, print_progress);
   std::cerr << "\n";
-  const ex::RunSummary row = ex::summarise_run(record, options.output);
-  std::cout << "wrote " << options.output << " (" << record.samples.size() << " samples, "
-            << record.grid.count << " slices)\n";
-  if (row.kind == "compression") {
-    std::cout << "v_w = " << row.wave_speed << " +- " << row.wave_speed_sd
-              << " m/s, P_s = " << row.stable_pressure << " Pa, P_i = " << row.induced_pressure
-              << " Pa\n";
-  } else {
-    std::cout << "U_p = " << row.peak_speed << " m/s (arrived: " << row.peak_arrived
-              << "), energy lost " << row.loss_vs_grains << " of the grains' maximum, "
-              << row.loss_vs_impactor << " of the impactor's\n";
-  }
+  print_run(record, options.output);
 }
 
 void setup_run(CLI::App& parent) {

@@ -21,21 +21,6 @@ namespace {
 namespace ex = impact::dem::experiments;
 namespace lm = impact::dem::lammps;
 
-void print_run(const ex::RunRecord& record, const std::string& output) {
-  const ex::RunSummary row = ex::summarise_run(record, output);
-  std::cout << "wrote " << output << " (" << record.samples.size() << " samples, "
-            << record.grid.count << " slices" << (record.complete ? "" : ", INCOMPLETE") << ")\n";
-  if (row.kind == "compression") {
-    std::cout << "v_w = " << row.wave_speed << " +- " << row.wave_speed_sd
-              << " m/s, P_s = " << row.stable_pressure << " Pa, P_i = " << row.induced_pressure
-              << " Pa\n";
-  } else {
-    std::cout << "U_p = " << row.peak_speed << " m/s (arrived: " << row.peak_arrived
-              << "), energy lost " << row.loss_vs_grains << " of the grains' maximum, "
-              << row.loss_vs_impactor << " of the impactor's\n";
-  }
-}
-
 void print_timing(const lm::LammpsTiming& t) {
   std::cout << "LAMMPS: " << t.loop_seconds << " s for " << t.steps << " steps of " << t.atoms - 1
             << " spheres on " << t.procs << " rank(s): " << t.ns_per_particle_step

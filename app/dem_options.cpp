@@ -1,6 +1,9 @@
 #include "dem_options.hpp"
 
+#include <iostream>
+
 #include "commands.hpp"
+#include "impact/dem/experiments/summary.hpp"
 
 namespace impact::app {
 
@@ -19,6 +22,21 @@ Provenance dem_provenance() {
   Provenance provenance = command_provenance(ModelOptions{});
   provenance.inputs.clear();
   return provenance;
+}
+
+void print_run(const dem::experiments::RunRecord& record, const std::string& output) {
+  const dem::experiments::RunSummary row = dem::experiments::summarise_run(record, output);
+  std::cout << "wrote " << output << " (" << record.samples.size() << " samples, "
+            << record.grid.count << " slices" << (record.complete ? "" : ", INCOMPLETE") << ")\n";
+  if (row.kind == "compression") {
+    std::cout << "v_w = " << row.wave_speed << " +- " << row.wave_speed_sd
+              << " m/s, P_s = " << row.stable_pressure << " Pa, P_i = " << row.induced_pressure
+              << " Pa\n";
+  } else {
+    std::cout << "U_p = " << row.peak_speed << " m/s (arrived: " << row.peak_arrived
+              << "), energy lost " << row.loss_vs_grains << " of the grains' maximum, "
+              << row.loss_vs_impactor << " of the impactor's\n";
+  }
 }
 
 }  // namespace impact::app
