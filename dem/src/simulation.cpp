@@ -361,7 +361,7 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 template <bool kTsuji>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
   PairArrays& pairs = list_.pairs();
-  Spheres& s = system_.spheres;
+  const Spheres& s = system_.spheres;
   const std::size_t n_pairs = pairs.size();
   const std::int32_t* __restrict pi = pairs.i.data();
   const std::int32_t* __restrict pj = pairs.j.data();
