@@ -325,6 +325,7 @@ Simulation load_checkpoint(const std::string& path, int threads) {
     if (sim.bottom_overlap_.size() != n || sim.piston_overlap_.size() != n) {
       throw InputError("checkpoint wall arrays have inconsistent lengths");
     }
+    sim.update_near();  // after the contacts: it keeps every touching pair
     return sim;
   } catch (const H5::Exception& e) {
     throw InputError("cannot read checkpoint '" + path + "': " + e.getDetailMsg());

@@ -190,15 +190,17 @@ void Simulation::check_time_step() const {
 void Simulation::update_sphere_constants() {
   const Spheres& s = system_.spheres;
   const std::size_t n = s.size();
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
+  inv_mass_.resize(3 * n);
+  inv_inertia_.resize(3 * n);
   wall_kn_.resize(n);
   bottom_damping_base_.resize(n);
   piston_damping_base_.resize(n);
   const double piston_mass = system_.piston.mass(system_.box);
   for (std::size_t i = 0; i < n; ++i) {
-    inv_mass_[i] = 1.0 / s.mass[i];
-    inv_inertia_[i] = 1.0 / s.inertia[i];
+    for (int d = 0; d < 3; ++d) {
+      inv_mass_[3 * i + d] = 1.0 / s.mass[i];
+      inv_inertia_[3 * i + d] = 1.0 / s.inertia[i];
+    }
     // A flat wall: r_eff = r; the bottom has infinite mass (m_eff = m), the
     // piston its own mass.
     wall_kn_[i] = model_.normal_stiffness(s.radius[i]);
@@ -206,6 +208,7 @@ void Simulation::update_sphere_constants() {
     piston_damping_base_[i] =
         model_.damping_base(effective_mass(s.mass[i], piston_mass), wall_kn_[i]);
   }
+  update_weights();
   for (int group = 0; group < kForceGroups; ++group) {
     group_force_[group].assign(3 * n, 0.0);
     group_torque_[group].assign(3 * n, 0.0);
@@ -217,6 +220,14 @@ void Simulation::update_sphere_constants() {
   bottom_overlap_.resize(n, 0.0);
   piston_overlap_.resize(n, 0.0);
   near_wall_.resize(n, 0);
+}
+
+void Simulation::update_weights() {
+  const Spheres& s = system_.spheres;
+  weight_.resize(3 * s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (int d = 0; d < 3; ++d) weight_[3 * i + d] = s.mass[i] * params_.gravity[d];
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -233,6 +244,24 @@ void Simulation::rebuild() {
   piston_reference_y_ = system_.piston.y;
   list_.build(reference_, s.radius, s.mass, box, params_.skin, model_);
   update_candidates();
+  update_near();
+}
+
+// The margin g is set from how fast the spheres moved since the last near
+// list: wide enough that at that speed no sphere moves g/2 within
+// 2 kNearPeriod steps (so the period, not the motion, usually triggers the
+// next one), never wider than the skin, never narrower than
+// kMinNearGapFraction of it. With no motion measured yet: the skin.
+void Simulation::update_near() {
+  double gap = params_.skin;
+  if (near_steps_ > 0) {
+    const double per_step = std::sqrt(near_moved2_) / static_cast<double>(near_steps_);
+    gap =
+        std::clamp(4.0 * kNearPeriod * per_step, kMinNearGapFraction * params_.skin, params_.skin);
+  }
+  list_.update_near(system_.spheres.position, system_.spheres.radius, gap);
+  near_steps_ = 0;
+  near_moved2_ = 0.0;
 }
 
 void Simulation::update_candidates() {
@@ -294,8 +323,8 @@ struct PairBlock {
 // a fused multiply-add (no "fma" target), so every clone rounds exactly as
 // the scalar code does and results do not depend on the machine's SIMD width.
 template <bool kTsuji>
-inline void pair_block_body(PairBlock& b, std::size_t m, double kt_ratio, double mu,
-                            double spring_dt) {
+[[gnu::always_inline]] inline void pair_block_body(PairBlock& b, std::size_t m, double kt_ratio,
+                                                   double mu, double spring_dt) {
 #pragma omp simd
   for (std::size_t k = 0; k < m; ++k) {
     const double d = std::sqrt(b.d2[k]);
@@ -358,7 +387,7 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 // ascending pair order whatever the number of threads. The array pointers
 // are hoisted into restrict-qualified locals so that each pass is one
 // straight inline loop.
-template <bool kTsuji>
+template <bool kTsuji, bool kRecord>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
   PairArrays& pairs = list_.pairs();
   const Spheres& s = system_.spheres;
@@ -378,20 +407,30 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   const double* __restrict radius = s.radius.data();
   const double kt_ratio = params_.contact.tangential_stiffness_ratio;
   const double mu = params_.contact.friction;
+  const std::vector<std::int32_t>& near = list_.near();
   const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
 #pragma omp for schedule(static, 1)
   for (int group = 0; group < kForceGroups; ++group) {
     // Zero on entry: sphere_forces clears each sum as it reads it.
     double* __restrict force_sum = group_force_[group].data();
     double* __restrict torque_sum = group_torque_[group].data();
-    const std::size_t first = n_blocks * group / kForceGroups;
-    const std::size_t last = n_blocks * (group + 1) / kForceGroups;
-    for (std::size_t blk = first; blk < last; ++blk) {
-      const std::size_t begin = blk * kBlock, end = std::min(n_pairs, begin + kBlock);
-      std::size_t which[kBlock];
+    // The range's pairs [first_pair, last_pair) of the Verlet list, of which
+    // those on the near list (the others are certainly open).
+    const auto first_pair =
+        static_cast<std::int32_t>(std::min(n_pairs, n_blocks * group / kForceGroups * kBlock));
+    const auto last_pair = static_cast<std::int32_t>(
+        std::min(n_pairs, n_blocks * (group + 1) / kForceGroups * kBlock));
+    const std::size_t first = std::lower_bound(near.begin(), near.end(), first_pair) - near.begin();
+    const std::size_t last = std::lower_bound(near.begin(), near.end(), last_pair) - near.begin();
+    const std::int32_t* __restrict near_pairs = near.data();
+    for (std::size_t begin = first; begin < last; begin += kBlock) {
+      const std::size_t end = std::min(last, begin + kBlock);
+      // the closed pairs' indices: pair, sphere i, sphere j
+      std::size_t which[kBlock], which_i[kBlock], which_j[kBlock];
       PairBlock b;
       std::size_t m = 0;
-      for (std::size_t p = begin; p < end; ++p) {
+      for (std::size_t q = begin; q < end; ++q) {
+        const auto p = static_cast<std::size_t>(near_pairs[q]);
         const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
         const double dx = x[3 * i] - x[3 * j] + shift_x[p];
         const double dy = x[3 * i + 1] - x[3 * j + 1];
@@ -408,6 +447,8 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
           continue;
         }
         which[m] = p;
+        which_i[m] = i;
+        which_j[m] = j;
         b.dx[m] = dx;
         b.dy[m] = dy;
         b.dz[m] = dz;
@@ -416,8 +457,7 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
         ++m;
       }
       for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t p = which[k];
-        const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
+        const std::size_t p = which[k], i = which_i[k], j = which_j[k];
         b.ri[k] = radius[i];
         b.rj[k] = radius[j];
         b.dvx[k] = v[3 * i] - v[3 * j];
@@ -446,24 +486,25 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
         springs[3 * p + 1] = b.sy[k];
         springs[3 * p + 2] = b.sz[k];
         touching[p] = 1;
-        PairResult& out = results[p];
-        out.force[0] = b.fx[k];
-        out.force[1] = b.fy[k];
-        out.force[2] = b.fz[k];
-        out.cross[0] = b.cx[k];
-        out.cross[1] = b.cy[k];
-        out.cross[2] = b.cz[k];
-        out.half_overlap = b.h[k];
+        if (kRecord) {
+          PairResult& out = results[p];
+          out.force[0] = b.fx[k];
+          out.force[1] = b.fy[k];
+          out.force[2] = b.fz[k];
+          out.cross[0] = b.cx[k];
+          out.cross[1] = b.cy[k];
+          out.cross[2] = b.cz[k];
+          out.half_overlap = b.h[k];
+        }
         // +f on i, -f on j; torque -a (n x f_t) on both, a = r - xi/2
-        const std::size_t i = static_cast<std::size_t>(pi[p]);
-        const std::size_t j = static_cast<std::size_t>(pj[p]);
+        const std::size_t i = which_i[k], j = which_j[k];
         force_sum[3 * i] += b.fx[k];
         force_sum[3 * i + 1] += b.fy[k];
         force_sum[3 * i + 2] += b.fz[k];
         force_sum[3 * j] -= b.fx[k];
         force_sum[3 * j + 1] -= b.fy[k];
         force_sum[3 * j + 2] -= b.fz[k];
-        const double arm_i = radius[i] - b.h[k], arm_j = radius[j] - b.h[k];
+        const double arm_i = b.ri[k] - b.h[k], arm_j = b.rj[k] - b.h[k];
         torque_sum[3 * i] -= arm_i * b.cx[k];
         torque_sum[3 * i + 1] -= arm_i * b.cy[k];
         torque_sum[3 * i + 2] -= arm_i * b.cz[k];
@@ -534,47 +575,90 @@ void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_sca
   }
 }
 
-// All spheres (an orphaned omp for): each sphere's pair-force sums of the
-// kForceGroups ranges added in range order, its wall contacts, body forces,
-// and the second kick.
+namespace {
+
+// The per-sphere passes run over blocks of kSphereBlock spheres, each pass a
+// straight loop over the block's 3 kSphereBlock components, compiled like
+// the pair kernel (vectorised, no FMA contraction, same rounding in every
+// clone).
+constexpr std::size_t kSphereBlock = 64;
+
+// First half kick and drift of n components.
+IMPACT_DEM_SIMD_CLONES
+void kick_and_drift(std::size_t n, double* x, double* v, double* w, const double* force,
+                    const double* torque, const double* inv_mass, const double* inv_inertia,
+                    double half_dt, double dt) {
+  half_kick(n, v, w, force, torque, inv_mass, inv_inertia, half_dt);
+  drift(n, x, v, dt);
+}
+
+// force = sum of the ranges' pair forces, added in range order (each range
+// sum is cleared as it is read, for the next pair loop); the same for the
+// torque.
+IMPACT_DEM_SIMD_CLONES
+void sum_range_forces(std::size_t n, double* __restrict force, double* __restrict torque,
+                      double* const* group_force, double* const* group_torque) {
+  for (std::size_t k = 0; k < n; ++k) force[k] = torque[k] = 0.0;
+  for (int group = 0; group < kForceGroups; ++group) {
+    double* __restrict gf = group_force[group];
+    double* __restrict gt = group_torque[group];
+    for (std::size_t k = 0; k < n; ++k) {
+      force[k] += gf[k];
+      torque[k] += gt[k];
+      gf[k] = gt[k] = 0.0;
+    }
+  }
+}
+
+// Body forces, gravity m g (`weight`) and the Stokes-like drag -c v, then
+// (if `kick`) the second half kick.
+IMPACT_DEM_SIMD_CLONES
+void body_forces_and_kick(std::size_t n, double* __restrict force, const double* torque,
+                          const double* weight, double drag, double* v, double* w,
+                          const double* inv_mass, const double* inv_inertia, double half_dt,
+                          bool kick) {
+  for (std::size_t k = 0; k < n; ++k) force[k] += weight[k] - drag * v[k];
+  if (kick) half_kick(n, v, w, force, torque, inv_mass, inv_inertia, half_dt);
+}
+
+}  // namespace
+
+// All spheres (an orphaned omp for), block by block: each sphere's pair-force
+// sums of the kForceGroups ranges added in range order, its wall contacts,
+// body forces, and the second kick.
 void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick) {
   Spheres& s = system_.spheres;
   const std::size_t n = s.size();
   const std::uint8_t* __restrict near_wall = near_wall_.data();
+  double* v = s.velocity.data()->data();
+  double* w = s.spin.data()->data();
+  double* force = s.force.data()->data();
+  double* torque = s.torque.data()->data();
   const bool tsuji = model_.tsuji();
-  const Vec3 gravity = params_.gravity;
   const double drag = params_.drag;
   const double half_dt = 0.5 * params_.time_step;
+  const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
 #pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    // Read and clear (for the next pair loop, while the line is in cache).
+  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+    const std::size_t begin = blk * kSphereBlock, end = std::min(n, begin + kSphereBlock);
+    const std::size_t k = 3 * begin, m = 3 * (end - begin);
+    double* group_force[kForceGroups];
+    double* group_torque[kForceGroups];
     for (int group = 0; group < kForceGroups; ++group) {
-      double* f = group_force_[group].data() + 3 * i;
-      double* t = group_torque_[group].data() + 3 * i;
-      fx += f[0];
-      fy += f[1];
-      fz += f[2];
-      tx += t[0];
-      ty += t[1];
-      tz += t[2];
-      f[0] = f[1] = f[2] = t[0] = t[1] = t[2] = 0.0;
+      group_force[group] = group_force_[group].data() + k;
+      group_torque[group] = group_torque_[group].data() + k;
     }
-    Vec3 force(fx, fy, fz), torque(tx, ty, tz);
-    if (near_wall[i]) {
+    sum_range_forces(m, force + k, torque + k, group_force, group_torque);
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!near_wall[i]) continue;
       if (tsuji) {
-        wall_forces<true>(i, spring_dt, damping_scale, force, torque);
+        wall_forces<true>(i, spring_dt, damping_scale, s.force[i], s.torque[i]);
       } else {
-        wall_forces<false>(i, spring_dt, damping_scale, force, torque);
+        wall_forces<false>(i, spring_dt, damping_scale, s.force[i], s.torque[i]);
       }
     }
-    // Body forces: gravity m g and the Stokes-like drag -c v.
-    force += s.mass[i] * gravity - drag * s.velocity[i];
-    s.force[i] = force;
-    s.torque[i] = torque;
-    if (kick) {
-      half_kick(s.velocity[i], s.spin[i], force, torque, inv_mass_[i], inv_inertia_[i], half_dt);
-    }
+    body_forces_and_kick(m, force + k, torque + k, weight_.data() + k, drag, v + k, w + k,
+                         inv_mass_.data() + k, inv_inertia_.data() + k, half_dt, kick);
   }
 }
 
@@ -593,19 +677,20 @@ void Simulation::piston_forces_and_kick(bool kick) {
 
 // The force loops; called inside a parallel region (the omp for directives
 // bind to it).
-void Simulation::force_loops(double spring_dt, bool kick) {
+void Simulation::force_loops(double spring_dt, bool kick, bool record) {
   const double scale = model_.damping_scale();
   if (model_.tsuji()) {
-    pair_forces<true>(spring_dt, scale);
+    record ? pair_forces<true, true>(spring_dt, scale) : pair_forces<true, false>(spring_dt, scale);
   } else {
-    pair_forces<false>(spring_dt, scale);
+    record ? pair_forces<false, true>(spring_dt, scale)
+           : pair_forces<false, false>(spring_dt, scale);
   }
   sphere_forces(spring_dt, scale, kick);
 }
 
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  force_loops(spring_dt, kick);
+  force_loops(spring_dt, kick, true);
   piston_forces_and_kick(kick);
 }
 
@@ -613,6 +698,24 @@ void Simulation::evaluate_forces(double spring_dt, bool kick) {
 // Stepping
 
 void Simulation::step() {
+  advance(true);
+}
+
+void Simulation::run(std::int64_t steps) {
+  // The pair results are read only by the diagnostics, the observers and the
+  // checkpoint: record them where those can see them.
+  for (std::int64_t k = 0; k < steps; ++k)
+    advance(k + 1 == steps || observer_due(system_.step + 1));
+}
+
+bool Simulation::observer_due(std::int64_t step) const {
+  for (const ObserverEntry& entry : observers_) {
+    if (step % entry.every == 0) return true;
+  }
+  return false;
+}
+
+void Simulation::advance(bool record) {
   if (forces_stale_) {
     // Forces at the current state without advancing the springs (as LAMMPS's
     // setup does), so that the first half kick has a force to use.
@@ -624,17 +727,34 @@ void Simulation::step() {
   const double dt = params_.time_step;
   const double half_dt = 0.5 * dt;
   const std::size_t n = s.size();
-  double max_d2 = 0.0;
+  double max_d2 = 0.0, max_near_d2 = 0.0;
+  double* __restrict x = s.position.data()->data();
+  double* __restrict v = s.velocity.data()->data();
+  double* __restrict w = s.spin.data()->data();
+  const double* __restrict force = s.force.data()->data();
+  const double* __restrict torque = s.torque.data()->data();
+  const double* __restrict reference = reference_.data()->data();
+  const double* __restrict near_reference = list_.near_reference().data()->data();
+  const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
   // One parallel region per step: kick and drift, the (rare, serial) list
   // rebuild, then the force loops with the second kick.
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
-#pragma omp for schedule(static) reduction(max : max_d2)
-    for (std::size_t i = 0; i < n; ++i) {
-      half_kick(s.velocity[i], s.spin[i], s.force[i], s.torque[i], inv_mass_[i], inv_inertia_[i],
-                half_dt);
-      drift(s.position[i], s.velocity[i], dt);
-      max_d2 = std::max(max_d2, (s.position[i] - reference_[i]).squaredNorm());
+#pragma omp for schedule(static) reduction(max : max_d2, max_near_d2)
+    for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+      const std::size_t begin = blk * kSphereBlock, end = std::min(n, begin + kSphereBlock);
+      kick_and_drift(3 * (end - begin), x + 3 * begin, v + 3 * begin, w + 3 * begin,
+                     force + 3 * begin, torque + 3 * begin, inv_mass_.data() + 3 * begin,
+                     inv_inertia_.data() + 3 * begin, half_dt, dt);
+      for (std::size_t k = 3 * begin; k < 3 * end; k += 3) {
+        // squared displacements from the Verlet list's and the near list's positions
+        const double dx = x[k] - reference[k], dy = x[k + 1] - reference[k + 1],
+                     dz = x[k + 2] - reference[k + 2];
+        max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+        const double nx = x[k] - near_reference[k], ny = x[k + 1] - near_reference[k + 1],
+                     nz = x[k + 2] - near_reference[k + 2];
+        max_near_d2 = std::max(max_near_d2, nx * nx + ny * ny + nz * nz);
+      }
     }
 #pragma omp single
     {
@@ -643,11 +763,19 @@ void Simulation::step() {
       }
       if (piston.mode != PistonMode::kAbsent) piston.y += dt * piston.velocity;
       const double half_skin = 0.5 * params_.skin;
+      // The near list (margin g) is remade every kNearPeriod steps, and
+      // a little before a sphere has moved g/2, so that rounding cannot let
+      // a pair off it touch.
+      ++near_steps_;
+      near_moved2_ = max_near_d2;
+      const double near_limit = (1.0 - 1e-6) * 0.5 * list_.near_gap();
       if (max_d2 > half_skin * half_skin || std::abs(piston.y - piston_reference_y_) > half_skin) {
         rebuild();
+      } else if (max_near_d2 > near_limit * near_limit || near_steps_ >= kNearPeriod) {
+        update_near();
       }
     }
-    force_loops(dt, true);
+    force_loops(dt, true, record);
   }
   piston_forces_and_kick(true);
   system_.time += dt;
@@ -655,10 +783,6 @@ void Simulation::step() {
   for (ObserverEntry& entry : observers_) {
     if (system_.step % entry.every == 0) entry.observer(*this);
   }
-}
-
-void Simulation::run(std::int64_t steps) {
-  for (std::int64_t k = 0; k < steps; ++k) step();
 }
 
 void Simulation::add_observer(std::int64_t every, Observer observer) {
@@ -719,6 +843,7 @@ double Simulation::max_relative_overlap() const {
 void Simulation::set_gravity(const Vec3& g) {
   if (!g.allFinite()) fail("gravity must be finite");
   params_.gravity = g;
+  update_weights();
   forces_stale_ = true;
 }
 

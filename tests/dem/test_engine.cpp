@@ -1,6 +1,7 @@
 // Engine-level guarantees: thread-count independence and exact restart.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -17,11 +18,11 @@ using testing::bitwise_equal;
 // 120 spheres in a dense lattice with random velocities under gravity, a
 // piston coming down at constant speed: every kind of contact, rebuilds
 // (small skin) and periodic wraps within 2000 steps.
-Simulation busy_system(int threads) {
+Simulation busy_system(int threads, double skin = 2e-4) {
   SimulationParams p = testing::quiet_params(2e-6);
   p.gravity = Vec3(0, -9.81, 0);
   p.threads = threads;
-  p.skin = 2e-4;
+  p.skin = skin;
   p.contact.restitution = 0.3;
   p.drag = 0.01;
   System sys = testing::dense_lattice(120, 0.1, 4, 0.5, 11);
@@ -146,6 +147,70 @@ TEST(NeighborList, MatchesBruteForceMinimumImageSearch) {
     found.push_back(PairArrays::key(pairs.i[q], pairs.j[q]));
   EXPECT_GT(expected.size(), 100u);
   EXPECT_EQ(found, expected);  // both in ascending (i, j) order
+}
+
+// The near list (neighbor_list.hpp) may leave out only pairs that are
+// certainly open: after every step of the busy system (rebuilds, wraps, a
+// moving piston), every Verlet pair that overlaps at the positions the forces
+// were evaluated at must be on it. The check is exact (no tolerance): a pair
+// left off with a positive overlap would lose its force. The list must also
+// be shorter than the Verlet list most of the time, or the test would prove
+// nothing: with the small skin of busy_system the spheres are too fast for
+// that (the margin is clamped to the skin), so the skin is 2 mm here.
+TEST(NeighborList, NearListHoldsEveryOverlappingPair) {
+  Simulation sim = busy_system(1, 2e-3);
+  std::size_t missing = 0, shorter = 0, steps = 0;
+  sim.add_observer(1, [&](const Simulation& s) {
+    const PairArrays& pairs = s.neighbor_list().pairs();
+    const std::vector<std::int32_t>& near = s.neighbor_list().near();
+    const auto& x = s.spheres().position;
+    const auto& r = s.spheres().radius;
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      Vec3 d = x[pairs.i[p]] - x[pairs.j[p]];
+      d.x() += pairs.shift_x[p];
+      d.z() += pairs.shift_z[p];
+      const double sum_r = r[pairs.i[p]] + r[pairs.j[p]];
+      if (d.squaredNorm() < sum_r * sum_r &&
+          !std::binary_search(near.begin(), near.end(), static_cast<std::int32_t>(p))) {
+        ++missing;
+      }
+    }
+    if (near.size() < pairs.size()) ++shorter;
+    ++steps;
+  });
+  sim.run(600);
+  // Calm the bed (the margin shrinks with the speeds), then drive the piston
+  // into it: the margin was set for the calm bed, so only the displacement
+  // check can keep the list complete.
+  sim.set_piston_velocity(0.0);
+  sim.set_gravity(Vec3::Zero());
+  sim.set_drag(50.0);
+  sim.zero_velocities();
+  sim.run(900);
+  sim.set_drag(0.01);
+  sim.set_piston_velocity(-2.0);
+  sim.run(500);
+  EXPECT_EQ(missing, 0u);
+  EXPECT_GT(shorter, steps / 2);
+  EXPECT_GT(sim.neighbor_list().builds(), 1);
+}
+
+// run(n) writes the pair results only on the steps they can be read; the
+// trajectory and the contacts it ends with are those of n calls of step().
+TEST(Simulation, RunMatchesRepeatedSteps) {
+  Simulation by_run = busy_system(1);
+  Simulation by_step = busy_system(1);
+  by_run.run(700);
+  for (int k = 0; k < 700; ++k) by_step.step();
+  expect_same_state(by_run, by_step);
+  const std::vector<Contact> a = by_run.contacts(), b = by_step.contacts();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].i, b[k].i);
+    EXPECT_EQ(a[k].j, b[k].j);
+    EXPECT_TRUE(a[k].force == b[k].force);
+    EXPECT_EQ(a[k].overlap, b[k].overlap);
+  }
 }
 
 // Observers run at their interval; kick_piston gives the piston a velocity

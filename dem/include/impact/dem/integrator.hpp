@@ -13,20 +13,29 @@
 // tangential spring is advanced with the same half-step velocities.
 #pragma once
 
+#include <cstddef>
+
 #include "impact/dem/system.hpp"
 
 namespace impact::dem {
 
-// v += dt/2 F / m and w += dt/2 T / I for one sphere.
-inline void half_kick(Vec3& velocity, Vec3& spin, const Vec3& force, const Vec3& torque,
-                      double inv_mass, double inv_inertia, double half_dt) {
-  velocity += (half_dt * inv_mass) * force;
-  spin += (half_dt * inv_inertia) * torque;
+// v += dt/2 F / m and w += dt/2 T / I over n components (3 per sphere, so a
+// run of spheres at once), with 1/m and 1/I given per component. Written as
+// straight loops over the components so that the compiler vectorises them.
+inline void half_kick(std::size_t n, double* __restrict velocity, double* __restrict spin,
+                      const double* __restrict force, const double* __restrict torque,
+                      const double* __restrict inv_mass, const double* __restrict inv_inertia,
+                      double half_dt) {
+  for (std::size_t k = 0; k < n; ++k) {
+    velocity[k] += (half_dt * inv_mass[k]) * force[k];
+    spin[k] += (half_dt * inv_inertia[k]) * torque[k];
+  }
 }
 
-// x += dt v for one sphere.
-inline void drift(Vec3& position, const Vec3& velocity, double dt) {
-  position += dt * velocity;
+// x += dt v over n components.
+inline void drift(std::size_t n, double* __restrict position, const double* __restrict velocity,
+                  double dt) {
+  for (std::size_t k = 0; k < n; ++k) position[k] += dt * velocity[k];
 }
 
 }  // namespace impact::dem

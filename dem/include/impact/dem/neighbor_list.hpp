@@ -15,6 +15,16 @@
 // sorted by (i, j) and the history is carried over by key, so springs
 // survive rebuilds and periodic wraps. The fixed pair order makes the force
 // summation order independent of the number of threads (simulation.hpp).
+//
+// Inside the Verlet list sits a shorter near list: the pairs whose gap was
+// below a smaller margin g when it was last made, and every pair still in
+// contact. While no sphere has moved more than g/2 since then, no other pair
+// can touch, so the force loop tests only these (a list of a list in the
+// sense of the two-level Verlet schemes). It lists pairs in the Verlet
+// list's order and only skips pairs that are certainly open, so the forces
+// and their summation order are the same as over the whole list: it costs
+// nothing in reproducibility, and in a dense bed at rest it halves the
+// pairs the force loop tests (most of the skin's pairs are then open ones).
 #pragma once
 
 #include <cstdint>
@@ -60,6 +70,15 @@ class NeighborList {
              const ContactModel& model);
   // Drops all pairs and their histories.
   void clear();
+  // Remakes the near list at `position` (the positions the pair shifts
+  // refer to) with margin `gap`: the pairs with |x_i - x_j + shift| <
+  // r_i + r_j + gap, and those still touching.
+  void update_near(const std::vector<Vec3>& position, const std::vector<double>& radius,
+                   double gap);
+  // Pair indices of the near list, ascending; its positions; its margin.
+  const std::vector<std::int32_t>& near() const { return near_; }
+  const std::vector<Vec3>& near_reference() const { return near_reference_; }
+  double near_gap() const { return near_gap_; }
 
   PairArrays& pairs() { return pairs_; }
   const PairArrays& pairs() const { return pairs_; }
@@ -69,6 +88,9 @@ class NeighborList {
  private:
   PairArrays pairs_;
   PairArrays previous_;
+  std::vector<std::int32_t> near_;
+  std::vector<Vec3> near_reference_;
+  double near_gap_ = 0.0;
   // scratch for the cell grid, reused across builds
   std::vector<std::int32_t> cell_start_, cell_items_, sphere_cell_, scratch_;
   std::int64_t builds_ = 0;

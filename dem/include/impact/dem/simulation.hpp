@@ -43,6 +43,12 @@ namespace impact::dem {
 // summation order and so of the trajectory.
 inline constexpr int kForceGroups = 2;
 
+// The near list (neighbor_list.hpp): remade every kNearPeriod steps with a
+// margin from the spheres' speed, at least kMinNearGapFraction of the skin
+// (Simulation::update_near). They change no result, only the cost.
+inline constexpr std::int64_t kNearPeriod = 100;
+inline constexpr double kMinNearGapFraction = 1e-4;
+
 struct SimulationParams {
   Material material;
   ContactParams contact;
@@ -84,6 +90,10 @@ class Simulation {
   Simulation(System system, const SimulationParams& params);
 
   void step();
+  // `steps` steps. Trajectories are the same as `steps` calls of step(); the
+  // per-pair results behind contacts() and the checkpoint are written only
+  // where someone can read them (the last step and the steps an observer
+  // sees), which saves a cache line per contact on the other steps.
   void run(std::int64_t steps);
   // Calls `observer` after every `every`-th step (step count % every == 0).
   void add_observer(std::int64_t every, Observer observer);
@@ -144,11 +154,16 @@ class Simulation {
   void check_time_step() const;
   void check_initial_overlaps() const;
   void update_sphere_constants();
+  void update_weights();
   void rebuild();
+  void update_near();
   void update_candidates();
+  // One step; `record`: write the pair results (PairResult) of its forces.
+  void advance(bool record);
+  bool observer_due(std::int64_t step) const;
   void evaluate_forces(double spring_dt, bool kick);
-  void force_loops(double spring_dt, bool kick);
-  template <bool kTsuji>
+  void force_loops(double spring_dt, bool kick, bool record);
+  template <bool kTsuji, bool kRecord>
   void pair_forces(double spring_dt, double damping_scale);
   template <bool kTsuji>
   void wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
@@ -166,11 +181,16 @@ class Simulation {
 
   // per-sphere pair force and torque sums of each pair range (3 per sphere)
   std::vector<double> group_force_[kForceGroups], group_torque_[kForceGroups];
-  // per-sphere constants
-  std::vector<double> inv_mass_, inv_inertia_, wall_kn_, bottom_damping_base_, piston_damping_base_;
+  // per-component (3 per sphere) constants: 1/m, 1/I, the weight m g
+  std::vector<double> inv_mass_, inv_inertia_, weight_;
+  // per-sphere constants of the wall contacts
+  std::vector<double> wall_kn_, bottom_damping_base_, piston_damping_base_;
   // reference positions of the last build
   std::vector<Vec3> reference_;
   double piston_reference_y_ = 0.0;
+  // steps since the near list was made, and the largest squared displacement since
+  std::int64_t near_steps_ = 0;
+  double near_moved2_ = 0.0;
   // wall contacts, per sphere; flags: 1 near the bottom, 2 near the piston
   std::vector<std::uint8_t> near_wall_;
   std::vector<std::int32_t> bottom_candidates_, piston_candidates_;
