@@ -55,7 +55,10 @@ Simulation::Simulation(System system, const SimulationParams& params)
   rebuild();
   check_initial_overlaps();
   check_time_step();
-  forces_stale_ = true;
+  // The forces of the initial state (springs are not advanced), so that the
+  // diagnostics (contacts, stresses) are those of the state from the start.
+  evaluate_forces(0.0, false);
+  forces_stale_ = false;
 }
 
 Simulation::Simulation(Restored, System system, const SimulationParams& params)

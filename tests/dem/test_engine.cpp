@@ -213,6 +213,27 @@ TEST(Simulation, RunMatchesRepeatedSteps) {
   }
 }
 
+// The constructor evaluates the forces of the initial state: two spheres
+// that start overlapping (by 0.5% of the radius, inside the tolerance) are
+// in contact before the first step, with the Hertz force k_n xi^(3/2) (no
+// dashpot at rest), equal and opposite on the two spheres.
+TEST(Simulation, InitialForcesAreEvaluatedAtConstruction) {
+  SimulationParams p = testing::quiet_params(1e-7);
+  p.gravity = Vec3::Zero();
+  System sys;
+  const double r = 0.01, xi = 0.005 * r;
+  sys.spheres.add(Vec3(0.05, 0.05, 0.05), r, 3200.0);
+  sys.spheres.add(Vec3(0.05 + 2.0 * r - xi, 0.05, 0.05), r, 3200.0);
+  const Simulation sim(std::move(sys), p);
+  const std::vector<Contact> contacts = sim.contacts();
+  ASSERT_EQ(contacts.size(), 1u);
+  const double kn = sim.contact_model().normal_stiffness(effective_radius(r, r));
+  // the overlap is r_i + r_j - |d| in floating point: relative 1e-9 covers its rounding
+  EXPECT_NEAR(contacts[0].overlap, xi, 1e-9 * xi);
+  EXPECT_NEAR(-contacts[0].force.x(), kn * std::pow(xi, 1.5), 1e-6 * kn * std::pow(xi, 1.5));
+  EXPECT_TRUE(sim.spheres().force[0] == -sim.spheres().force[1]);
+}
+
 // Observers run at their interval; kick_piston gives the piston a velocity
 // and leaves it free.
 TEST(Simulation, ObserversAndPistonKick) {
