@@ -317,6 +317,8 @@ struct PairBlock {
   double sx[kBlock], sy[kBlock], sz[kBlock];
   // out: force on i, n x f_t, half the overlap
   double fx[kBlock], fy[kBlock], fz[kBlock], cx[kBlock], cy[kBlock], cz[kBlock], h[kBlock];
+  // out: a_i (n x f_t) and a_j (n x f_t), minus the torques on i and on j
+  double tix[kBlock], tiy[kBlock], tiz[kBlock], tjx[kBlock], tjy[kBlock], tjz[kBlock];
 };
 
 // The contact law over the m lanes of a block. The lanes are independent and
@@ -355,6 +357,12 @@ template <bool kTsuji>
     b.cx[k] = ny * cf.ftz - nz * cf.fty;
     b.cy[k] = nz * cf.ftx - nx * cf.ftz;
     b.cz[k] = nx * cf.fty - ny * cf.ftx;
+    b.tix[k] = ai * b.cx[k];
+    b.tiy[k] = ai * b.cy[k];
+    b.tiz[k] = ai * b.cz[k];
+    b.tjx[k] = aj * b.cx[k];
+    b.tjy[k] = aj * b.cy[k];
+    b.tjz[k] = aj * b.cz[k];
     b.h[k] = h;
   }
 }
@@ -507,13 +515,12 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
         force_sum[3 * j] -= b.fx[k];
         force_sum[3 * j + 1] -= b.fy[k];
         force_sum[3 * j + 2] -= b.fz[k];
-        const double arm_i = b.ri[k] - b.h[k], arm_j = b.rj[k] - b.h[k];
-        torque_sum[3 * i] -= arm_i * b.cx[k];
-        torque_sum[3 * i + 1] -= arm_i * b.cy[k];
-        torque_sum[3 * i + 2] -= arm_i * b.cz[k];
-        torque_sum[3 * j] -= arm_j * b.cx[k];
-        torque_sum[3 * j + 1] -= arm_j * b.cy[k];
-        torque_sum[3 * j + 2] -= arm_j * b.cz[k];
+        torque_sum[3 * i] -= b.tix[k];
+        torque_sum[3 * i + 1] -= b.tiy[k];
+        torque_sum[3 * i + 2] -= b.tiz[k];
+        torque_sum[3 * j] -= b.tjx[k];
+        torque_sum[3 * j + 1] -= b.tjy[k];
+        torque_sum[3 * j + 2] -= b.tjz[k];
       }
     }
   }
