@@ -698,9 +698,25 @@ void Simulation::force_loops(double spring_dt, bool kick, bool record) {
   sphere_forces(spring_dt, scale, kick);
 }
 
+namespace {
+
+// Runs `body` (whose omp for / single directives are orphaned) in one
+// parallel region of `threads` threads, or directly for one thread: an
+// OpenMP region with if(false) still costs a runtime call and a team.
+template <class Body>
+void in_parallel(int threads, Body&& body) {
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    body();
+  } else {
+    body();
+  }
+}
+
+}  // namespace
+
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  force_loops(spring_dt, kick, true);
+  in_parallel(threads_, [&] { force_loops(spring_dt, kick, true); });
   piston_forces_and_kick(kick);
 }
 
@@ -748,8 +764,7 @@ void Simulation::advance(bool record) {
   const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
   // One parallel region per step: kick and drift, the (rare, serial) list
   // rebuild, then the force loops with the second kick.
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  {
+  in_parallel(threads_, [&] {
 #pragma omp for schedule(static) reduction(max : max_d2, max_near_d2)
     for (std::size_t blk = 0; blk < n_blocks; ++blk) {
       const std::size_t begin = blk * kSphereBlock, end = std::min(n, begin + kSphereBlock);
@@ -786,7 +801,7 @@ void Simulation::advance(bool record) {
       }
     }
     force_loops(dt, true, record);
-  }
+  });
   piston_forces_and_kick(true);
   system_.time += dt;
   ++system_.step;
