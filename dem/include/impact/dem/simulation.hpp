@@ -6,11 +6,12 @@
 //   1. half kick + drift of every sphere and of a free piston;
 //   2. rebuild the Verlet list if any sphere, or the piston, has moved more
 //      than half the skin since the last build (positions are then wrapped
-//      into the periodic box);
-//   3. contact forces of every listed pair, each into its own slot of the
-//      pair arrays and added to its two spheres' sums; the pairs are split
-//      into kForceGroups fixed ranges, each with its own sums, summed in
-//      ascending pair order (one thread per range);
+//      into the periodic box), or else remake its near list when due
+//      (neighbor_list.hpp);
+//   3. contact forces of every pair on the near list (the others are
+//      certainly open), added to its two spheres' sums; the Verlet list is
+//      split into kForceGroups fixed ranges, each with its own sums, summed
+//      in ascending pair order (one thread per range);
 //   4. per sphere, in parallel: the range sums added in range order, its
 //      bottom-wall and piston contacts, gravity and the Stokes-like drag
 //      -c v, then the second half kick;
