@@ -1,7 +1,11 @@
 #include "impact/dem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <string>
+
+#include "impact/support/error.hpp"
 
 namespace impact::dem {
 
@@ -139,6 +143,10 @@ void NeighborList::build(const std::vector<Vec3>& reference, const std::vector<d
 
   // Carry contact histories over by (i, j); both lists are sorted by key.
   const std::size_t m = pairs_.i.size();
+  if (m > static_cast<std::size_t>(INT32_MAX)) {
+    throw InputError("too many neighbour pairs (" + std::to_string(m) +
+                     "): pair indices are 32-bit");
+  }
   pairs_.spring.assign(3 * m, 0.0);
   pairs_.result.assign(m, PairResult{});
   pairs_.touching.assign(m, 0);

@@ -388,12 +388,13 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 
 }  // namespace
 
-// All pairs (an orphaned omp for: called inside a parallel region), in
-// blocks of kBlock pairs: distances and the open/closed test; a gather of
+// The near list's pairs (an orphaned omp for: see in_parallel), in blocks
+// of kBlock pairs: distances and the open/closed test; a gather of
 // the closed ones into a PairBlock; the contact law over the block's lanes;
 // a scatter of the results, which also adds each pair's force and torques to
-// its two spheres' sums. The blocks are split into kForceGroups fixed ranges
-// of consecutive blocks, one per thread, each with its own sums (left zero
+// its two spheres' sums. The Verlet list's blocks are split into
+// kForceGroups fixed ranges of consecutive blocks, one per thread, each with
+// its own sums (left zero
 // by the previous sphere_forces), so that no two threads add into one sum and each sum is taken in
 // ascending pair order whatever the number of threads. The array pointers
 // are hoisted into restrict-qualified locals so that each pass is one
@@ -685,8 +686,8 @@ void Simulation::piston_forces_and_kick(bool kick) {
   }
 }
 
-// The force loops; called inside a parallel region (the omp for directives
-// bind to it).
+// The force loops; called through in_parallel (the omp for directives bind
+// to its region, or run on the calling thread alone).
 void Simulation::force_loops(double spring_dt, bool kick, bool record) {
   const double scale = model_.damping_scale();
   if (model_.tsuji()) {
@@ -702,10 +703,12 @@ namespace {
 
 // Runs `body` (whose omp for / single directives are orphaned) in one
 // parallel region of `threads` threads, or directly for one thread: an
-// OpenMP region with if(false) still costs a runtime call and a team.
+// OpenMP region with if(false) still costs a runtime call and a team. Inside
+// someone else's parallel region a region of its own is needed even for one
+// thread, or the directives would bind to the caller's team.
 template <class Body>
 void in_parallel(int threads, Body&& body) {
-  if (threads > 1) {
+  if (threads > 1 || omp_in_parallel()) {
 #pragma omp parallel num_threads(threads)
     body();
   } else {
@@ -754,16 +757,17 @@ void Simulation::advance(bool record) {
   const double half_dt = 0.5 * dt;
   const std::size_t n = s.size();
   double max_d2 = 0.0, max_near_d2 = 0.0;
-  double* __restrict x = s.position.data()->data();
-  double* __restrict v = s.velocity.data()->data();
-  double* __restrict w = s.spin.data()->data();
-  const double* __restrict force = s.force.data()->data();
-  const double* __restrict torque = s.torque.data()->data();
-  const double* __restrict reference = reference_.data()->data();
-  const double* __restrict near_reference = list_.near_reference().data()->data();
+  double* x = s.position.data()->data();
+  double* v = s.velocity.data()->data();
+  double* w = s.spin.data()->data();
+  const double* force = s.force.data()->data();
+  const double* torque = s.torque.data()->data();
+  const double* reference = reference_.data()->data();
+  const double* near_reference = list_.near_reference().data()->data();
   const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
-  // One parallel region per step: kick and drift, the (rare, serial) list
-  // rebuild, then the force loops with the second kick.
+  // One parallel region per step (none on one thread): kick and drift, the
+  // (rare, serial) list rebuild or near list update, then the force loops
+  // with the second kick.
   in_parallel(threads_, [&] {
 #pragma omp for schedule(static) reduction(max : max_d2, max_near_d2)
     for (std::size_t blk = 0; blk < n_blocks; ++blk) {
@@ -938,6 +942,7 @@ void Simulation::set_skin(double skin) {
     throw;
   }
   rebuild();
+  forces_stale_ = true;  // the new list's ranges sum the forces in another order
 }
 
 void Simulation::set_threads(int threads) {

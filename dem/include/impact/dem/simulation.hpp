@@ -189,7 +189,8 @@ class Simulation {
   // reference positions of the last build
   std::vector<Vec3> reference_;
   double piston_reference_y_ = 0.0;
-  // steps since the near list was made, and the largest squared displacement since
+  // steps since the near list was made, and the largest squared displacement
+  // from its positions at the last step
   std::int64_t near_steps_ = 0;
   double near_moved2_ = 0.0;
   // wall contacts, per sphere; flags: 1 near the bottom, 2 near the piston
