@@ -34,12 +34,8 @@ void NeighborList::update_near(const std::vector<Vec3>& position, const std::vec
   near_gap_ = gap;
   const PairArrays& pairs = pairs_;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const std::int32_t a = pairs.i[p], b = pairs.j[p];
-    Vec3 d = position[a] - position[b];
-    d.x() += pairs.shift_x[p];
-    d.z() += pairs.shift_z[p];
-    const double cut = radius[a] + radius[b] + gap;
-    if (pairs.touching[p] || d.squaredNorm() < cut * cut) {
+    const double cut = radius[pairs.i[p]] + radius[pairs.j[p]] + gap;
+    if (pairs.touching[p] || pairs.separation(p, position).squaredNorm() < cut * cut) {
       near_.push_back(static_cast<std::int32_t>(p));
     }
   }

@@ -134,10 +134,7 @@ void Simulation::check_initial_overlaps() const {
   const PairArrays& pairs = list_.pairs();
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const std::int32_t i = pairs.i[p], j = pairs.j[p];
-    Vec3 d = s.position[i] - s.position[j];
-    d.x() += pairs.shift_x[p];
-    d.z() += pairs.shift_z[p];
-    const double xi = s.radius[i] + s.radius[j] - d.norm();
+    const double xi = s.radius[i] + s.radius[j] - pairs.separation(p, s.position).norm();
     const double r_min = std::min(s.radius[i], s.radius[j]);
     if (xi > tol * r_min) {
       fail("spheres ", i, " and ", j, " overlap by ", xi, " m (", 100.0 * xi / r_min,

@@ -166,11 +166,8 @@ TEST(NeighborList, NearListHoldsEveryOverlappingPair) {
     const auto& x = s.spheres().position;
     const auto& r = s.spheres().radius;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
-      Vec3 d = x[pairs.i[p]] - x[pairs.j[p]];
-      d.x() += pairs.shift_x[p];
-      d.z() += pairs.shift_z[p];
       const double sum_r = r[pairs.i[p]] + r[pairs.j[p]];
-      if (d.squaredNorm() < sum_r * sum_r &&
+      if (pairs.separation(p, x).squaredNorm() < sum_r * sum_r &&
           !std::binary_search(near.begin(), near.end(), static_cast<std::int32_t>(p))) {
         ++missing;
       }

@@ -16,10 +16,7 @@ using testing::quiet_params;
 std::pair<Vec3, Vec3> pair_normal_and_force(const Simulation& sim, std::size_t q) {
   const PairArrays& pairs = sim.neighbor_list().pairs();
   const Spheres& s = sim.spheres();
-  Vec3 d = s.position[pairs.i[q]] - s.position[pairs.j[q]];
-  d.x() += pairs.shift_x[q];
-  d.z() += pairs.shift_z[q];
-  return {d.normalized(), pairs.result[q].force_on_i()};
+  return {pairs.separation(q, s.position).normalized(), pairs.result[q].force_on_i()};
 }
 
 // Two spheres far from the walls in a 20 cm box, no gravity.

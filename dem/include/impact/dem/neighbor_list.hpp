@@ -55,6 +55,14 @@ struct PairArrays {
   std::vector<std::uint8_t> touching;    // 1 when result holds an open contact
 
   std::size_t size() const { return i.size(); }
+  // x_i - x_j + shift of pair p at `position`: the separation at the
+  // pair's periodic image.
+  Vec3 separation(std::size_t p, const std::vector<Vec3>& position) const {
+    Vec3 d = position[i[p]] - position[j[p]];
+    d.x() += shift_x[p];
+    d.z() += shift_z[p];
+    return d;
+  }
   void resize(std::size_t n);
   static std::uint64_t key(std::int32_t a, std::int32_t b) {
     return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);

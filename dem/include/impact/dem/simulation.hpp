@@ -213,11 +213,8 @@ void Simulation::visit_contacts(Visitor&& visit) const {
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const PairResult& res = pairs.result[p];
     if (res.half_overlap <= 0.0) continue;
-    const std::int32_t i = pairs.i[p], j = pairs.j[p];
-    Vec3 branch = x[i] - x[j];
-    branch.x() += pairs.shift_x[p];
-    branch.z() += pairs.shift_z[p];
-    visit(Contact{i, j, res.force_on_i(), branch, 2.0 * res.half_overlap});
+    visit(Contact{pairs.i[p], pairs.j[p], res.force_on_i(), pairs.separation(p, x),
+                  2.0 * res.half_overlap});
   }
   const auto& r = system_.spheres.radius;
   for (const std::int32_t i : bottom_candidates_) {
