@@ -281,9 +281,7 @@ Simulation load_checkpoint(const std::string& path, int threads) {
     sim.reference_ = read_vec3s(neighbors, "reference", n);
     sim.piston_reference_y_ = read_scalar<double>(piston, "reference_y");
     sim.forces_stale_ = read_scalar<std::int32_t>(neighbors, "stale_forces") != 0;
-    const Spheres& ss = sim.system_.spheres;
-    sim.list_.build(sim.reference_, ss.radius, ss.mass, sim.system_.box, p.skin, sim.model_);
-    sim.update_candidates();
+    sim.build_lists();
 
     const H5::Group contacts = file.openGroup("/contacts");
     const auto ci = read_array<std::int32_t>(contacts, "i", 1);

@@ -51,6 +51,8 @@ Simulation::Simulation(System system, const SimulationParams& params)
   validate_system();
   model_ = ContactModel(params_.material, params_.contact);
   threads_ = resolve_threads(params_.threads);
+  work_.resize(threads_);
+  moved_.resize(static_cast<std::size_t>(threads_));
   update_sphere_constants();
   rebuild();
   check_initial_overlaps();
@@ -66,6 +68,8 @@ Simulation::Simulation(Restored, System system, const SimulationParams& params)
   validate_system();
   model_ = ContactModel(params_.material, params_.contact);
   threads_ = resolve_threads(params_.threads);
+  work_.resize(threads_);
+  moved_.resize(static_cast<std::size_t>(threads_));
   update_sphere_constants();
 }
 
@@ -209,10 +213,6 @@ void Simulation::update_sphere_constants() {
         model_.damping_base(effective_mass(s.mass[i], piston_mass), wall_kn_[i]);
   }
   update_weights();
-  for (int group = 0; group < kForceGroups; ++group) {
-    group_force_[group].assign(3 * n, 0.0);
-    group_torque_[group].assign(3 * n, 0.0);
-  }
   bottom_spring_.resize(n, Vec3::Zero());
   piston_spring_.resize(n, Vec3::Zero());
   bottom_force_.resize(n, Vec3::Zero());
@@ -242,9 +242,17 @@ void Simulation::rebuild() {
   }
   reference_ = s.position;
   piston_reference_y_ = system_.piston.y;
-  list_.build(reference_, s.radius, s.mass, box, params_.skin, model_);
-  update_candidates();
+  build_lists();
   update_near();
+}
+
+// The Verlet list around reference_, and what depends on it: the wall
+// contact candidates and the pair ranges.
+void Simulation::build_lists() {
+  const Spheres& s = system_.spheres;
+  list_.build(reference_, s.radius, s.mass, system_.box, params_.skin, model_);
+  update_candidates();
+  update_force_ranges();
 }
 
 // The margin g is set from how fast the spheres moved since the last near
@@ -318,6 +326,19 @@ struct PairBlock {
   double tix[kBlock], tiy[kBlock], tiz[kBlock], tjx[kBlock], tjy[kBlock], tjz[kBlock];
 };
 
+// Pair range r's pairs [first, end) of the Verlet list's n_pairs: the
+// Verlet list's blocks of kBlock pairs shared out evenly in order.
+struct PairSpan {
+  std::size_t first, end;
+};
+PairSpan range_pairs(int r, std::size_t n_pairs) {
+  const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
+  const auto at = [&](int k) {
+    return std::min(n_pairs, n_blocks * static_cast<std::size_t>(k) / kForceRanges * kBlock);
+  };
+  return {at(r), at(r + 1)};
+}
+
 // The contact law over the m lanes of a block. The lanes are independent and
 // contact_force is branch-free, so this loop is vectorised; it is compiled
 // for AVX-512, AVX2 and baseline x86-64 and the loader picks the best the
@@ -385,19 +406,68 @@ void pair_block_forces_tsuji(PairBlock& b, std::size_t m, double kt_ratio, doubl
 
 }  // namespace
 
-// The near list's pairs (an orphaned omp for: see in_parallel), in blocks
-// of kBlock pairs: distances and the open/closed test; a gather of
-// the closed ones into a PairBlock; the contact law over the block's lanes;
-// a scatter of the results, which also adds each pair's force and torques to
-// its two spheres' sums. The Verlet list's blocks are split into
-// kForceGroups fixed ranges of consecutive blocks, one per thread, each with
-// its own sums (left zero
-// by the previous sphere_forces), so that no two threads add into one sum and each sum is taken in
-// ascending pair order whatever the number of threads. The array pointers
-// are hoisted into restrict-qualified locals so that each pass is one
-// straight inline loop.
+// Each pair range's window of spheres, from its first pair's i (the pairs
+// are sorted by i) to its largest j, and its zeroed sums. Spheres stored in
+// roughly spatial order (a bed made layer by layer) give windows little
+// wider than the range's share of the spheres; any order is correct.
+void Simulation::update_force_ranges() {
+  const PairArrays& pairs = list_.pairs();
+  const std::size_t n = system_.spheres.size();
+  std::size_t offset = 0;
+  for (int r = 0; r < kForceRanges; ++r) {
+    const PairSpan span = range_pairs(r, pairs.size());
+    ForceRange& range = ranges_[r];
+    range = ForceRange{0, 0, offset};
+    // It owns the spheres from its first pair's i to the next range's (the
+    // last range: to the end; a range without pairs: none).
+    range.own_begin =
+        r == 0 ? 0
+               : (span.first < pairs.size() ? static_cast<std::size_t>(pairs.i[span.first]) : n);
+    if (r > 0) ranges_[r - 1].own_end = range.own_begin;
+    if (span.first == span.end) continue;
+    range.first_sphere = static_cast<std::size_t>(pairs.i[span.first]);
+    range.end_sphere = range.first_sphere;
+    for (std::size_t p = span.first; p < span.end; ++p) {
+      range.end_sphere = std::max(range.end_sphere, static_cast<std::size_t>(pairs.j[p]) + 1);
+    }
+    offset += 3 * (range.end_sphere - range.first_sphere);
+  }
+  ranges_[kForceRanges - 1].own_end = n;
+  // The first range whose window reaches each range's own spheres (no later
+  // range's does: their first spheres come after them).
+  for (int r = 0; r < kForceRanges; ++r) {
+    int q = 0;
+    while (q < r && ranges_[q].end_sphere <= ranges_[r].own_begin) ++q;
+    ranges_[r].first_reaching = static_cast<std::size_t>(q);
+  }
+  range_force_.assign(offset, 0.0);
+  range_torque_.assign(offset, 0.0);
+}
+
+// The near list's pairs, run by every thread of the team (see in_parallel),
+// ending at a barrier. The Verlet list's blocks are split into kForceRanges
+// fixed ranges, each with its own sums (left zero by the previous
+// sphere_forces), so that no two threads add into one sum and each sum is
+// taken in ascending pair order whatever thread runs the range. The ranges
+// are shared among the threads by WorkSharing (work_sharing.hpp): each
+// thread a contiguous run of them, sized from the threads' measured speeds.
 template <bool kTsuji, bool kRecord>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
+  work_.for_each(kForceRanges, [&](std::size_t r) {
+    pair_range_forces<kTsuji, kRecord>(r, spring_dt, damping_scale);
+  });
+#pragma omp barrier
+}
+
+// Pair range r of pair_forces, in blocks of kBlock pairs: distances and the
+// open/closed test; a gather of the closed ones into a PairBlock; the
+// contact law over the block's lanes; a scatter of the results, which also
+// adds each pair's force and torques to its two spheres' sums in the
+// range's window. The array pointers are hoisted into restrict-qualified
+// locals (not captured by a lambda, which costs them their restrict) so
+// that each pass is one straight inline loop.
+template <bool kTsuji, bool kRecord>
+void Simulation::pair_range_forces(std::size_t r, double spring_dt, double damping_scale) {
   PairArrays& pairs = list_.pairs();
   const Spheres& s = system_.spheres;
   const std::size_t n_pairs = pairs.size();
@@ -417,109 +487,108 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   const double kt_ratio = params_.contact.tangential_stiffness_ratio;
   const double mu = params_.contact.friction;
   const std::vector<std::int32_t>& near = list_.near();
-  const std::size_t n_blocks = (n_pairs + kBlock - 1) / kBlock;
-#pragma omp for schedule(static, 1)
-  for (int group = 0; group < kForceGroups; ++group) {
-    // Zero on entry: sphere_forces clears each sum as it reads it.
-    double* __restrict force_sum = group_force_[group].data();
-    double* __restrict torque_sum = group_torque_[group].data();
-    // The range's pairs [first_pair, last_pair) of the Verlet list, of which
-    // those on the near list (the others are certainly open).
-    const auto first_pair =
-        static_cast<std::int32_t>(std::min(n_pairs, n_blocks * group / kForceGroups * kBlock));
-    const auto last_pair = static_cast<std::int32_t>(
-        std::min(n_pairs, n_blocks * (group + 1) / kForceGroups * kBlock));
-    const std::size_t first = std::lower_bound(near.begin(), near.end(), first_pair) - near.begin();
-    const std::size_t last = std::lower_bound(near.begin(), near.end(), last_pair) - near.begin();
-    const std::int32_t* __restrict near_pairs = near.data();
-    for (std::size_t begin = first; begin < last; begin += kBlock) {
-      const std::size_t end = std::min(last, begin + kBlock);
-      // the closed pairs' indices: pair, sphere i, sphere j
-      std::size_t which[kBlock], which_i[kBlock], which_j[kBlock];
-      PairBlock b;
-      std::size_t m = 0;
-      for (std::size_t q = begin; q < end; ++q) {
-        const auto p = static_cast<std::size_t>(near_pairs[q]);
-        const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
-        const double dx = x[3 * i] - x[3 * j] + shift_x[p];
-        const double dy = x[3 * i + 1] - x[3 * j + 1];
-        const double dz = x[3 * i + 2] - x[3 * j + 2] + shift_z[p];
-        const double sum_r = radius[i] + radius[j];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 >= sum_r * sum_r) {
-          if (touching[p]) {  // the contact just opened: forget it
-            touching[p] = 0;
-            results[p] = PairResult{};
-            double* spring = springs + 3 * p;
-            spring[0] = spring[1] = spring[2] = 0.0;
-          }
-          continue;
+  // Zero on entry: sphere_forces clears each sum as it reads it. Sphere
+  // k's sums are at 3 (k - base) of these.
+  const ForceRange& range = ranges_[r];
+  double* __restrict force_sum = range_force_.data() + range.offset;
+  double* __restrict torque_sum = range_torque_.data() + range.offset;
+  const std::size_t base = range.first_sphere;
+  // The range's pairs of the Verlet list, of which those on the near list
+  // (the others are certainly open).
+  const PairSpan span = range_pairs(r, n_pairs);
+  const auto near_index = [&](std::size_t p) {
+    return static_cast<std::size_t>(
+        std::lower_bound(near.begin(), near.end(), static_cast<std::int32_t>(p)) - near.begin());
+  };
+  const std::size_t first = near_index(span.first), last = near_index(span.end);
+  const std::int32_t* __restrict near_pairs = near.data();
+  for (std::size_t begin = first; begin < last; begin += kBlock) {
+    const std::size_t end = std::min(last, begin + kBlock);
+    // the closed pairs' indices: pair, sphere i, sphere j
+    std::size_t which[kBlock], which_i[kBlock], which_j[kBlock];
+    PairBlock b;
+    std::size_t m = 0;
+    for (std::size_t q = begin; q < end; ++q) {
+      const auto p = static_cast<std::size_t>(near_pairs[q]);
+      const std::size_t i = static_cast<std::size_t>(pi[p]), j = static_cast<std::size_t>(pj[p]);
+      const double dx = x[3 * i] - x[3 * j] + shift_x[p];
+      const double dy = x[3 * i + 1] - x[3 * j + 1];
+      const double dz = x[3 * i + 2] - x[3 * j + 2] + shift_z[p];
+      const double sum_r = radius[i] + radius[j];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= sum_r * sum_r) {
+        if (touching[p]) {  // the contact just opened: forget it
+          touching[p] = 0;
+          results[p] = PairResult{};
+          double* spring = springs + 3 * p;
+          spring[0] = spring[1] = spring[2] = 0.0;
         }
-        which[m] = p;
-        which_i[m] = i;
-        which_j[m] = j;
-        b.dx[m] = dx;
-        b.dy[m] = dy;
-        b.dz[m] = dz;
-        b.d2[m] = d2;
-        b.sum_r[m] = sum_r;
-        ++m;
+        continue;
       }
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t p = which[k], i = which_i[k], j = which_j[k];
-        b.ri[k] = radius[i];
-        b.rj[k] = radius[j];
-        b.dvx[k] = v[3 * i] - v[3 * j];
-        b.dvy[k] = v[3 * i + 1] - v[3 * j + 1];
-        b.dvz[k] = v[3 * i + 2] - v[3 * j + 2];
-        b.wix[k] = w[3 * i];
-        b.wiy[k] = w[3 * i + 1];
-        b.wiz[k] = w[3 * i + 2];
-        b.wjx[k] = w[3 * j];
-        b.wjy[k] = w[3 * j + 1];
-        b.wjz[k] = w[3 * j + 2];
-        b.kn[k] = kn[p];
-        b.damping[k] = damping_scale * damping_base[p];
-        b.sx[k] = springs[3 * p];
-        b.sy[k] = springs[3 * p + 1];
-        b.sz[k] = springs[3 * p + 2];
+      which[m] = p;
+      which_i[m] = i;
+      which_j[m] = j;
+      b.dx[m] = dx;
+      b.dy[m] = dy;
+      b.dz[m] = dz;
+      b.d2[m] = d2;
+      b.sum_r[m] = sum_r;
+      ++m;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t p = which[k], i = which_i[k], j = which_j[k];
+      b.ri[k] = radius[i];
+      b.rj[k] = radius[j];
+      b.dvx[k] = v[3 * i] - v[3 * j];
+      b.dvy[k] = v[3 * i + 1] - v[3 * j + 1];
+      b.dvz[k] = v[3 * i + 2] - v[3 * j + 2];
+      b.wix[k] = w[3 * i];
+      b.wiy[k] = w[3 * i + 1];
+      b.wiz[k] = w[3 * i + 2];
+      b.wjx[k] = w[3 * j];
+      b.wjy[k] = w[3 * j + 1];
+      b.wjz[k] = w[3 * j + 2];
+      b.kn[k] = kn[p];
+      b.damping[k] = damping_scale * damping_base[p];
+      b.sx[k] = springs[3 * p];
+      b.sy[k] = springs[3 * p + 1];
+      b.sz[k] = springs[3 * p + 2];
+    }
+    if (kTsuji) {
+      pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
+    } else {
+      pair_block_forces_hertz(b, m, kt_ratio, mu, spring_dt);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t p = which[k];
+      springs[3 * p] = b.sx[k];
+      springs[3 * p + 1] = b.sy[k];
+      springs[3 * p + 2] = b.sz[k];
+      touching[p] = 1;
+      if (kRecord) {
+        PairResult& out = results[p];
+        out.force[0] = b.fx[k];
+        out.force[1] = b.fy[k];
+        out.force[2] = b.fz[k];
+        out.cross[0] = b.cx[k];
+        out.cross[1] = b.cy[k];
+        out.cross[2] = b.cz[k];
+        out.half_overlap = b.h[k];
       }
-      if (kTsuji) {
-        pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
-      } else {
-        pair_block_forces_hertz(b, m, kt_ratio, mu, spring_dt);
-      }
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t p = which[k];
-        springs[3 * p] = b.sx[k];
-        springs[3 * p + 1] = b.sy[k];
-        springs[3 * p + 2] = b.sz[k];
-        touching[p] = 1;
-        if (kRecord) {
-          PairResult& out = results[p];
-          out.force[0] = b.fx[k];
-          out.force[1] = b.fy[k];
-          out.force[2] = b.fz[k];
-          out.cross[0] = b.cx[k];
-          out.cross[1] = b.cy[k];
-          out.cross[2] = b.cz[k];
-          out.half_overlap = b.h[k];
-        }
-        // +f on i, -f on j; torque -a (n x f_t) on both, a = r - xi/2
-        const std::size_t i = which_i[k], j = which_j[k];
-        force_sum[3 * i] += b.fx[k];
-        force_sum[3 * i + 1] += b.fy[k];
-        force_sum[3 * i + 2] += b.fz[k];
-        force_sum[3 * j] -= b.fx[k];
-        force_sum[3 * j + 1] -= b.fy[k];
-        force_sum[3 * j + 2] -= b.fz[k];
-        torque_sum[3 * i] -= b.tix[k];
-        torque_sum[3 * i + 1] -= b.tiy[k];
-        torque_sum[3 * i + 2] -= b.tiz[k];
-        torque_sum[3 * j] -= b.tjx[k];
-        torque_sum[3 * j + 1] -= b.tjy[k];
-        torque_sum[3 * j + 2] -= b.tjz[k];
-      }
+      // +f on i, -f on j; torque -a (n x f_t) on both, a = r - xi/2
+      const std::size_t i = which_i[k] - base, j = which_j[k] - base;
+      force_sum[3 * i] += b.fx[k];
+      force_sum[3 * i + 1] += b.fy[k];
+      force_sum[3 * i + 2] += b.fz[k];
+      force_sum[3 * j] -= b.fx[k];
+      force_sum[3 * j + 1] -= b.fy[k];
+      force_sum[3 * j + 2] -= b.fz[k];
+      torque_sum[3 * i] -= b.tix[k];
+      torque_sum[3 * i + 1] -= b.tiy[k];
+      torque_sum[3 * i + 2] -= b.tiz[k];
+      torque_sum[3 * j] -= b.tjx[k];
+      torque_sum[3 * j + 1] -= b.tjy[k];
+      torque_sum[3 * j + 2] -= b.tjz[k];
     }
   }
 }
@@ -600,21 +669,37 @@ void kick_and_drift(std::size_t n, double* x, double* v, double* w, const double
   drift(n, x, v, dt);
 }
 
-// force = sum of the ranges' pair forces, added in range order (each range
-// sum is cleared as it is read, for the next pair loop); the same for the
-// torque.
+// The largest squared distances of n spheres' positions x (3 per sphere)
+// from `reference` and from `near_reference`, taken into verlet2 and near2
+// (a maximum is exact in any order, so the lanes may take it apart).
 IMPACT_DEM_SIMD_CLONES
-void sum_range_forces(std::size_t n, double* __restrict force, double* __restrict torque,
-                      double* const* group_force, double* const* group_torque) {
-  for (std::size_t k = 0; k < n; ++k) force[k] = torque[k] = 0.0;
-  for (int group = 0; group < kForceGroups; ++group) {
-    double* __restrict gf = group_force[group];
-    double* __restrict gt = group_torque[group];
-    for (std::size_t k = 0; k < n; ++k) {
-      force[k] += gf[k];
-      torque[k] += gt[k];
-      gf[k] = gt[k] = 0.0;
-    }
+void max_displacements(std::size_t n, const double* __restrict x,
+                       const double* __restrict reference, const double* __restrict near_reference,
+                       double& verlet2, double& near2) {
+  double far = verlet2, near = near2;
+#pragma omp simd reduction(max : far, near)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[3 * i] - reference[3 * i], dy = x[3 * i + 1] - reference[3 * i + 1],
+                 dz = x[3 * i + 2] - reference[3 * i + 2];
+    far = std::max(far, dx * dx + dy * dy + dz * dz);
+    const double nx = x[3 * i] - near_reference[3 * i],
+                 ny = x[3 * i + 1] - near_reference[3 * i + 1],
+                 nz = x[3 * i + 2] - near_reference[3 * i + 2];
+    near = std::max(near, nx * nx + ny * ny + nz * nz);
+  }
+  verlet2 = far;
+  near2 = near;
+}
+
+// Adds n components of one range's pair-force and torque sums into force and
+// torque, and clears them for the next pair loop.
+IMPACT_DEM_SIMD_CLONES
+void add_range_sums(std::size_t n, double* __restrict force, double* __restrict torque,
+                    double* __restrict range_force, double* __restrict range_torque) {
+  for (std::size_t k = 0; k < n; ++k) {
+    force[k] += range_force[k];
+    torque[k] += range_torque[k];
+    range_force[k] = range_torque[k] = 0.0;
   }
 }
 
@@ -631,12 +716,17 @@ void body_forces_and_kick(std::size_t n, double* __restrict force, const double*
 
 }  // namespace
 
-// All spheres (an orphaned omp for), block by block: each sphere's pair-force
-// sums of the kForceGroups ranges added in range order, its wall contacts,
-// body forces, and the second kick.
-void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick) {
+// All spheres, range by range (each thread takes the spheres of the pair
+// ranges it took in the pair loop, so that the spheres stay in its core's
+// cache) and block by block: each sphere's pair-force sums of the ranges
+// whose windows hold it, added in range order (a range that does not touch
+// a sphere would add zero), its wall contacts, body forces, and the second
+// kick. With `next`, the block then goes on into the next step's first half
+// kick and drift (first_half_step) while its data is in cache: the same
+// operations in the same order as in a pass of their own.
+void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick,
+                               Displacement* next) {
   Spheres& s = system_.spheres;
-  const std::size_t n = s.size();
   const std::uint8_t* __restrict near_wall = near_wall_.data();
   double* v = s.velocity.data()->data();
   double* w = s.spin.data()->data();
@@ -645,18 +735,19 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
   const bool tsuji = model_.tsuji();
   const double drag = params_.drag;
   const double half_dt = 0.5 * params_.time_step;
-  const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
-#pragma omp for schedule(static)
-  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
-    const std::size_t begin = blk * kSphereBlock, end = std::min(n, begin + kSphereBlock);
+  for_each_sphere_block([&](std::size_t r, std::size_t begin, std::size_t end) {
     const std::size_t k = 3 * begin, m = 3 * (end - begin);
-    double* group_force[kForceGroups];
-    double* group_torque[kForceGroups];
-    for (int group = 0; group < kForceGroups; ++group) {
-      group_force[group] = group_force_[group].data() + k;
-      group_torque[group] = group_torque_[group].data() + k;
+    std::fill(force + k, force + k + m, 0.0);
+    std::fill(torque + k, torque + k + m, 0.0);
+    for (std::size_t q = ranges_[r].first_reaching; q <= r; ++q) {
+      const ForceRange& range = ranges_[q];
+      const std::size_t a = std::max(begin, range.first_sphere);
+      const std::size_t b = std::min(end, range.end_sphere);
+      if (a >= b) continue;
+      const std::size_t at = range.offset + 3 * (a - range.first_sphere);
+      add_range_sums(3 * (b - a), force + 3 * a, torque + 3 * a, range_force_.data() + at,
+                     range_torque_.data() + at);
     }
-    sum_range_forces(m, force + k, torque + k, group_force, group_torque);
     for (std::size_t i = begin; i < end; ++i) {
       if (!near_wall[i]) continue;
       if (tsuji) {
@@ -667,7 +758,35 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
     }
     body_forces_and_kick(m, force + k, torque + k, weight_.data() + k, drag, v + k, w + k,
                          inv_mass_.data() + k, inv_inertia_.data() + k, half_dt, kick);
-  }
+    if (next) first_half_step(begin, end, *next);
+  });
+}
+
+// The first half kick and drift of spheres [begin, end), and their largest
+// squared displacements from the Verlet list's and the near list's
+// positions.
+void Simulation::first_half_step(std::size_t begin, std::size_t end, Displacement& moved) {
+  Spheres& s = system_.spheres;
+  const std::size_t k0 = 3 * begin, m = 3 * (end - begin);
+  double* x = s.position.data()->data();
+  kick_and_drift(m, x + k0, s.velocity.data()->data() + k0, s.spin.data()->data() + k0,
+                 s.force.data()->data() + k0, s.torque.data()->data() + k0, inv_mass_.data() + k0,
+                 inv_inertia_.data() + k0, 0.5 * params_.time_step, params_.time_step);
+  max_displacements(end - begin, x + k0, reference_.data()->data() + k0,
+                    list_.near_reference().data()->data() + k0, moved.verlet2, moved.near2);
+}
+
+// Runs block(r, begin, end) over blocks [begin, end) of at most
+// kSphereBlock of the spheres each pair range r owns, with the ranges shared
+// among the threads as in the last pair loop.
+template <class Block>
+void Simulation::for_each_sphere_block(Block&& block) {
+  work_.repeat(kForceRanges, [&](std::size_t r) {
+    const ForceRange& range = ranges_[r];
+    for (std::size_t begin = range.own_begin; begin < range.own_end; begin += kSphereBlock) {
+      block(r, begin, std::min(range.own_end, begin + kSphereBlock));
+    }
+  });
 }
 
 void Simulation::piston_forces_and_kick(bool kick) {
@@ -683,9 +802,10 @@ void Simulation::piston_forces_and_kick(bool kick) {
   }
 }
 
-// The force loops; called through in_parallel (the omp for directives bind
-// to its region, or run on the calling thread alone).
-void Simulation::force_loops(double spring_dt, bool kick, bool record) {
+// The force loops, run by every thread of the team (see in_parallel); with
+// `next`, fused with the next step's first half (sphere_forces). Ends
+// without a barrier.
+void Simulation::force_loops(double spring_dt, bool kick, bool record, Displacement* next) {
   const double scale = model_.damping_scale();
   if (model_.tsuji()) {
     record ? pair_forces<true, true>(spring_dt, scale) : pair_forces<true, false>(spring_dt, scale);
@@ -693,13 +813,14 @@ void Simulation::force_loops(double spring_dt, bool kick, bool record) {
     record ? pair_forces<false, true>(spring_dt, scale)
            : pair_forces<false, false>(spring_dt, scale);
   }
-  sphere_forces(spring_dt, scale, kick);
+  sphere_forces(spring_dt, scale, kick, next);
 }
 
 namespace {
 
-// Runs `body` (whose omp for / single directives are orphaned) in one
-// parallel region of `threads` threads, or directly for one thread: an
+// Runs `body` (whose WorkSharing loops, barriers and single directives bind
+// to the innermost region) in one parallel region of `threads` threads, or
+// directly for one thread: an
 // OpenMP region with if(false) still costs a runtime call and a team. Inside
 // someone else's parallel region a region of its own is needed even for one
 // thread, or the directives would bind to the caller's team.
@@ -716,7 +837,7 @@ void in_parallel(int threads, Body&& body) {
 }  // namespace
 
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
-  in_parallel(threads_, [&] { force_loops(spring_dt, kick, true); });
+  in_parallel(threads_, [&] { force_loops(spring_dt, kick, true, nullptr); });
   piston_forces_and_kick(kick);
 }
 
@@ -724,14 +845,20 @@ void Simulation::evaluate_forces(double spring_dt, bool kick) {
 // Stepping
 
 void Simulation::step() {
-  advance(true);
+  advance(1);
+  notify_observers();
 }
 
 void Simulation::run(std::int64_t steps) {
-  // The pair results are read only by the diagnostics, the observers and the
-  // checkpoint: record them where those can see them.
-  for (std::int64_t k = 0; k < steps; ++k)
-    advance(k + 1 == steps || observer_due(system_.step + 1));
+  // Runs of steps up to the next step an observer sees, each in one
+  // parallel region.
+  for (std::int64_t done = 0; done < steps;) {
+    std::int64_t count = 1;
+    while (done + count < steps && !observer_due(system_.step + count)) ++count;
+    advance(count);
+    done += count;
+    notify_observers();
+  }
 }
 
 bool Simulation::observer_due(std::int64_t step) const {
@@ -741,74 +868,85 @@ bool Simulation::observer_due(std::int64_t step) const {
   return false;
 }
 
-void Simulation::advance(bool record) {
+void Simulation::notify_observers() {
+  for (ObserverEntry& entry : observers_) {
+    if (system_.step % entry.every == 0) entry.observer(*this);
+  }
+}
+
+// `count` steps in one parallel region (none on one thread). Each thread
+// runs: the first step's first half kick and drift, then per step: the
+// threads' largest displacements combined, the serial start of the step
+// (the end of the one before, the piston, the list checks), and the force
+// loops, fused with the next step's first half. The pair results (the
+// only readers of which are the diagnostics, the observers and the
+// checkpoint) are written on the last step only.
+void Simulation::advance(std::int64_t count) {
   if (forces_stale_) {
     // Forces at the current state without advancing the springs (as LAMMPS's
     // setup does), so that the first half kick has a force to use.
     evaluate_forces(0.0, false);
     forces_stale_ = false;
   }
-  Spheres& s = system_.spheres;
+  in_parallel(threads_, [&] {
+    // This thread's largest displacements, in its own cache line.
+    Displacement& mine = moved_[static_cast<std::size_t>(omp_get_thread_num())].moved;
+    mine = Displacement{};
+    for_each_sphere_block([&](std::size_t, std::size_t begin, std::size_t end) {
+      first_half_step(begin, end, mine);
+    });
+    for (std::int64_t k = 0; k < count; ++k) {
+#pragma omp barrier
+#pragma omp single
+      {
+        // (the largest of the threads' maxima: exact in any order)
+        Displacement moved;
+        for (int t = 0; t < omp_get_num_threads(); ++t) {
+          const Displacement& theirs = moved_[static_cast<std::size_t>(t)].moved;
+          moved.verlet2 = std::max(moved.verlet2, theirs.verlet2);
+          moved.near2 = std::max(moved.near2, theirs.near2);
+        }
+        if (k > 0) finish_step();
+        start_step(moved);
+      }
+      mine = Displacement{};
+      const bool last = k + 1 == count;
+      force_loops(params_.time_step, true, last, last ? nullptr : &mine);
+    }
+  });
+  finish_step();
+}
+
+// The serial part of a step after the spheres' first half kick and drift,
+// which moved them `moved`: the piston's, then the Verlet list rebuilt if
+// a sphere or the piston has moved half the skin, or else the near list
+// (margin g) remade when due: every kNearPeriod steps, and a little before a
+// sphere has moved g/2, so that rounding cannot let a pair off it touch.
+void Simulation::start_step(const Displacement& moved) {
   Piston& piston = system_.piston;
   const double dt = params_.time_step;
-  const double half_dt = 0.5 * dt;
-  const std::size_t n = s.size();
-  double max_d2 = 0.0, max_near_d2 = 0.0;
-  double* x = s.position.data()->data();
-  double* v = s.velocity.data()->data();
-  double* w = s.spin.data()->data();
-  const double* force = s.force.data()->data();
-  const double* torque = s.torque.data()->data();
-  const double* reference = reference_.data()->data();
-  const double* near_reference = list_.near_reference().data()->data();
-  const std::size_t n_blocks = (n + kSphereBlock - 1) / kSphereBlock;
-  // One parallel region per step (none on one thread): kick and drift, the
-  // (rare, serial) list rebuild or near list update, then the force loops
-  // with the second kick.
-  in_parallel(threads_, [&] {
-#pragma omp for schedule(static) reduction(max : max_d2, max_near_d2)
-    for (std::size_t blk = 0; blk < n_blocks; ++blk) {
-      const std::size_t begin = blk * kSphereBlock, end = std::min(n, begin + kSphereBlock);
-      kick_and_drift(3 * (end - begin), x + 3 * begin, v + 3 * begin, w + 3 * begin,
-                     force + 3 * begin, torque + 3 * begin, inv_mass_.data() + 3 * begin,
-                     inv_inertia_.data() + 3 * begin, half_dt, dt);
-      for (std::size_t k = 3 * begin; k < 3 * end; k += 3) {
-        // squared displacements from the Verlet list's and the near list's positions
-        const double dx = x[k] - reference[k], dy = x[k + 1] - reference[k + 1],
-                     dz = x[k + 2] - reference[k + 2];
-        max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
-        const double nx = x[k] - near_reference[k], ny = x[k + 1] - near_reference[k + 1],
-                     nz = x[k + 2] - near_reference[k + 2];
-        max_near_d2 = std::max(max_near_d2, nx * nx + ny * ny + nz * nz);
-      }
-    }
-#pragma omp single
-    {
-      if (piston.mode == PistonMode::kFree) {
-        piston.velocity += half_dt * piston.force / piston.mass(system_.box);
-      }
-      if (piston.mode != PistonMode::kAbsent) piston.y += dt * piston.velocity;
-      const double half_skin = 0.5 * params_.skin;
-      // The near list (margin g) is remade every kNearPeriod steps, and
-      // a little before a sphere has moved g/2, so that rounding cannot let
-      // a pair off it touch.
-      ++near_steps_;
-      near_moved2_ = max_near_d2;
-      const double near_limit = (1.0 - 1e-6) * 0.5 * list_.near_gap();
-      if (max_d2 > half_skin * half_skin || std::abs(piston.y - piston_reference_y_) > half_skin) {
-        rebuild();
-      } else if (max_near_d2 > near_limit * near_limit || near_steps_ >= kNearPeriod) {
-        update_near();
-      }
-    }
-    force_loops(dt, true, record);
-  });
-  piston_forces_and_kick(true);
-  system_.time += dt;
-  ++system_.step;
-  for (ObserverEntry& entry : observers_) {
-    if (system_.step % entry.every == 0) entry.observer(*this);
+  if (piston.mode == PistonMode::kFree) {
+    piston.velocity += 0.5 * dt * piston.force / piston.mass(system_.box);
   }
+  if (piston.mode != PistonMode::kAbsent) piston.y += dt * piston.velocity;
+  const double half_skin = 0.5 * params_.skin;
+  ++near_steps_;
+  near_moved2_ = moved.near2;
+  const double near_limit = (1.0 - 1e-6) * 0.5 * list_.near_gap();
+  if (moved.verlet2 > half_skin * half_skin ||
+      std::abs(piston.y - piston_reference_y_) > half_skin) {
+    rebuild();
+  } else if (moved.near2 > near_limit * near_limit || near_steps_ >= kNearPeriod) {
+    update_near();
+  }
+}
+
+// The serial end of a step, after its force loops: the piston's force and
+// second half kick, the clock.
+void Simulation::finish_step() {
+  piston_forces_and_kick(true);
+  system_.time += params_.time_step;
+  ++system_.step;
 }
 
 void Simulation::add_observer(std::int64_t every, Observer observer) {
@@ -944,6 +1082,8 @@ void Simulation::set_skin(double skin) {
 
 void Simulation::set_threads(int threads) {
   threads_ = resolve_threads(threads);
+  work_.resize(threads_);
+  moved_.resize(static_cast<std::size_t>(threads_));
   params_.threads = threads;
 }
 

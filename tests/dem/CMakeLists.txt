@@ -5,4 +5,5 @@ impact_add_test_suite(dem_tests
     test_tangential.cpp
     test_engine.cpp
     test_validation.cpp
+    test_work_sharing.cpp
   LIBS impact_dem GSL::gsl)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "dem_test_util.hpp"
 #include "impact/dem/checkpoint.hpp"
@@ -59,6 +60,30 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalTrajectories) {
   EXPECT_GT(one.neighbor_list().builds(), 5);
   EXPECT_GT(one.contacts().size(), 20u);
   expect_same_state(one, two);
+}
+
+// The same on the benchmark bed (3120 spheres, ~9900 pairs: every one of
+// the kForceRanges pair ranges is busy, so the threads' split moves with
+// their timings), carrying a pulse from the piston, run with 1, 2 and 3
+// threads and with the thread count changed half-way; the steps are taken
+// both by run() and by step().
+TEST(Determinism, BenchBedGivesBitwiseIdenticalTrajectoriesForAnyThreadCount) {
+  const std::string bed = std::string(IMPACT_DATA_DIR) + "/dem/column_1kPa.h5";
+  auto pulse = [&](int threads, int later_threads) {
+    Simulation sim = load_checkpoint(bed, threads);
+    sim.kick_piston(-1.0);
+    sim.run(150);
+    sim.step();
+    sim.set_threads(later_threads);
+    sim.run(149);
+    return sim;
+  };
+  const Simulation one = pulse(1, 1);
+  EXPECT_GT(one.contacts().size(), 5000u);
+  for (const auto& [threads, later] : {std::pair{2, 2}, std::pair{3, 3}, std::pair{2, 1}}) {
+    SCOPED_TRACE(::testing::Message() << threads << " then " << later << " threads");
+    expect_same_state(one, pulse(threads, later));
+  }
 }
 
 // A checkpoint holds the springs, the list's reference positions and the

@@ -10,17 +10,23 @@
 //      (neighbor_list.hpp);
 //   3. contact forces of every pair on the near list (the others are
 //      certainly open), added to its two spheres' sums; the Verlet list is
-//      split into kForceGroups fixed ranges, each with its own sums, summed
-//      in ascending pair order (one thread per range);
-//   4. per sphere, in parallel: the range sums added in range order, its
-//      bottom-wall and piston contacts, gravity and the Stokes-like drag
-//      -c v, then the second half kick;
+//      split into kForceRanges fixed ranges, each with its own sums over the
+//      window of spheres its pairs touch, summed in ascending pair order;
+//   4. per sphere: the range sums added in range order, its bottom-wall and
+//      piston contacts, gravity and the Stokes-like drag -c v, then the
+//      second half kick;
 //   5. the piston's contact force, summed over the spheres near it in index
 //      order, and its second half kick.
-// Every floating-point sum is taken in an order fixed by the pair list and
-// kForceGroups, never by the threads, so trajectories are bitwise the same
-// for any number of OpenMP threads. The pair loop uses at most kForceGroups
-// threads.
+// run(n) takes the steps up to the next one an observer sees in one OpenMP
+// parallel region, and fuses step 4 of one step with step 1 of the next
+// (sphere by sphere, the same operations in the same order). Each range
+// owns the spheres from its first pair's on, and a thread runs steps 3 and
+// 4 for the same ranges (work_sharing.hpp: contiguous runs, sized from the
+// threads' measured speeds), so that a sphere's data stays in one core's
+// cache. Every floating-point sum is taken in an order fixed by the pair
+// list and kForceRanges, never by the threads, so trajectories are bitwise
+// the same for any number of OpenMP threads. The pair loop uses at most
+// kForceRanges threads.
 //
 // Bad input (non-positive radius, density, modulus or time step; Poisson
 // ratio outside (-1, 0.5); initial overlaps beyond a tolerance; a time step
@@ -36,13 +42,15 @@
 #include "impact/dem/contact_model.hpp"
 #include "impact/dem/neighbor_list.hpp"
 #include "impact/dem/system.hpp"
+#include "impact/dem/work_sharing.hpp"
 
 namespace impact::dem {
 
 // Pair ranges with their own per-sphere force sums (step 3 above): the most
-// threads the pair loop can use. Fixed, because the grouping is part of the
-// summation order and so of the trajectory.
-inline constexpr int kForceGroups = 2;
+// threads the pair loop can use, and its unit of load balance. Fixed,
+// because the grouping is part of the summation order and so of the
+// trajectory.
+inline constexpr int kForceRanges = 32;
 
 // The near list (neighbor_list.hpp): remade every kNearPeriod steps with a
 // margin from the spheres' speed, at least kMinNearGapFraction of the skin
@@ -157,19 +165,34 @@ class Simulation {
   void update_sphere_constants();
   void update_weights();
   void rebuild();
+  void build_lists();
   void update_near();
   void update_candidates();
-  // One step; `record`: write the pair results (PairResult) of its forces.
-  void advance(bool record);
+  void update_force_ranges();
+  // The largest squared displacements of the spheres from the Verlet list's
+  // and from the near list's positions.
+  struct Displacement {
+    double verlet2 = 0.0, near2 = 0.0;
+  };
+  // `count` steps; the pair results (PairResult) are written on the last.
+  void advance(std::int64_t count);
+  void start_step(const Displacement& moved);
+  void finish_step();
   bool observer_due(std::int64_t step) const;
+  void notify_observers();
   void evaluate_forces(double spring_dt, bool kick);
-  void force_loops(double spring_dt, bool kick, bool record);
+  void force_loops(double spring_dt, bool kick, bool record, Displacement* next);
   template <bool kTsuji, bool kRecord>
   void pair_forces(double spring_dt, double damping_scale);
+  template <bool kTsuji, bool kRecord>
+  void pair_range_forces(std::size_t r, double spring_dt, double damping_scale);
   template <bool kTsuji>
   void wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
                    Vec3& torque);
-  void sphere_forces(double spring_dt, double damping_scale, bool kick);
+  void sphere_forces(double spring_dt, double damping_scale, bool kick, Displacement* next);
+  void first_half_step(std::size_t begin, std::size_t end, Displacement& moved);
+  template <class Block>
+  void for_each_sphere_block(Block&& block);
   void piston_forces_and_kick(bool kick);
   Piston& controlled_piston(double value, const char* what);
 
@@ -178,10 +201,26 @@ class Simulation {
   ContactModel model_;
   NeighborList list_;
   int threads_ = 1;
+  // the parallel loops' items (pair ranges, sphere blocks) among the threads
+  WorkSharing work_;
+  // each thread's largest displacements in a step, one cache line each
+  struct alignas(64) ThreadDisplacement {
+    Displacement moved;
+  };
+  std::vector<ThreadDisplacement> moved_;
   bool forces_stale_ = true;
 
-  // per-sphere pair force and torque sums of each pair range (3 per sphere)
-  std::vector<double> group_force_[kForceGroups], group_torque_[kForceGroups];
+  // Each pair range's window of spheres [first_sphere, end_sphere) (those
+  // its pairs touch), where its sums over them (3 per sphere) start in
+  // range_force_ and range_torque_, and the spheres [own_begin, own_end) it
+  // owns in the per-sphere passes (from its first pair's i on), and the
+  // first range whose window reaches those.
+  struct ForceRange {
+    std::size_t first_sphere = 0, end_sphere = 0, offset = 0;
+    std::size_t own_begin = 0, own_end = 0, first_reaching = 0;
+  };
+  ForceRange ranges_[kForceRanges];
+  std::vector<double> range_force_, range_torque_;
   // per-component (3 per sphere) constants: 1/m, 1/I, the weight m g
   std::vector<double> inv_mass_, inv_inertia_, weight_;
   // per-sphere constants of the wall contacts

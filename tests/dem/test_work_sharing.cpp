@@ -1,0 +1,118 @@
+// WorkSharing (work_sharing.hpp): every item runs exactly once per loop
+// whatever the team and the timings, repeat() gives each thread the segment
+// of the last loop, and the split follows the threads' speeds. These are
+// exact checks (counts), except the adaptation test, whose bound is loose
+// (see there).
+#include "impact/dem/work_sharing.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+namespace impact::dem {
+namespace {
+
+// Runs `loops` for_each calls of n items (n varying from call to call when
+// vary_n) in one team of `team` threads, a barrier between calls, and
+// returns how often each item ran in each call.
+std::vector<std::vector<int>> run_loops(int team, int loops, std::size_t n, bool vary_n) {
+  WorkSharing work(team);
+  std::vector<std::vector<int>> runs(static_cast<std::size_t>(loops));
+#pragma omp parallel num_threads(team)
+  for (int call = 0; call < loops; ++call) {
+    const std::size_t items = vary_n ? n + static_cast<std::size_t>(call % 3) : n;
+#pragma omp single
+    runs[static_cast<std::size_t>(call)].assign(items, 0);
+    std::vector<int>& count = runs[static_cast<std::size_t>(call)];
+    work.for_each(items, [&](std::size_t k) {
+#pragma omp atomic
+      ++count[k];
+    });
+#pragma omp barrier
+  }
+  return runs;
+}
+
+TEST(WorkSharing, EveryItemRunsOncePerLoop) {
+  for (const int team : {1, 2, 3, 4}) {
+    for (const bool vary_n : {false, true}) {
+      const auto runs = run_loops(team, 40, 32, vary_n);
+      for (const auto& count : runs) {
+        for (const int c : count) ASSERT_EQ(c, 1) << "team " << team << " vary_n " << vary_n;
+      }
+    }
+  }
+}
+
+TEST(WorkSharing, FewerItemsThanThreadsAndNoItems) {
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}}) {
+    const auto runs = run_loops(4, 10, n, false);
+    for (const auto& count : runs) {
+      for (const int c : count) ASSERT_EQ(c, 1) << "n " << n;
+    }
+  }
+}
+
+// repeat() after a for_each of the same n: each item once, on the thread
+// that had it in the for_each, in one contiguous segment per thread.
+TEST(WorkSharing, RepeatGivesEachThreadItsLastSegment) {
+  constexpr std::size_t n = 32;
+  WorkSharing work(2);
+  std::vector<int> first(n, -1), second(n, -1);
+  std::vector<int> repeats(n, 0);
+  bool interleaved = false;
+#pragma omp parallel num_threads(2)
+  for (int call = 0; call < 20; ++call) {
+    work.for_each(n, [&](std::size_t k) { first[k] = omp_get_thread_num(); });
+#pragma omp barrier
+    work.repeat(n, [&](std::size_t k) {
+      second[k] = omp_get_thread_num();
+#pragma omp atomic
+      ++repeats[k];
+    });
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t k = 0; k < n; ++k) {
+        EXPECT_EQ(repeats[k], call + 1);
+        // A thread's segment is contiguous: thread 0 ran a prefix.
+        if (k > 0 && second[k] < second[k - 1]) interleaved = true;
+      }
+    }
+  }
+  EXPECT_FALSE(interleaved);
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(first[k], second[k]) << "item " << k;
+}
+
+// A thread that takes 0.1 ms per item against one that takes none: after
+// enough loops the slow thread's segment (what it runs in repeat()) must
+// have shrunk well below half. The split moves every kPeriod = 8 calls by
+// kGain = 0.2 of the gap to the measured speeds, so after 160 calls (20
+// moves) the slow share is 0.8^20 ~ 1% of its start above its floor of 1/8
+// (4 items); the bound 8 of 32 leaves room for scheduling noise short of
+// stopping the fast thread for milliseconds at a time.
+TEST(WorkSharing, SplitFollowsTheThreadsSpeeds) {
+  if (omp_get_max_threads() < 2) GTEST_SKIP() << "needs two OpenMP threads";
+  constexpr std::size_t n = 32;
+  WorkSharing work(2);
+  std::size_t slow_segment = 0;
+#pragma omp parallel num_threads(2)
+  {
+    for (int call = 0; call < 160; ++call) {
+      work.for_each(n, [&](std::size_t) {
+        if (omp_get_thread_num() == 1) std::this_thread::sleep_for(std::chrono::microseconds(100));
+      });
+#pragma omp barrier
+    }
+    std::size_t mine = 0;
+    work.repeat(n, [&](std::size_t) { ++mine; });
+    if (omp_get_thread_num() == 1) slow_segment = mine;
+  }
+  EXPECT_LT(slow_segment, 8u);
+}
+
+}  // namespace
+}  // namespace impact::dem
