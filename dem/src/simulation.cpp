@@ -495,7 +495,7 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
   const std::size_t base = range.first_sphere;
   // The range's pairs of the Verlet list, of which those on the near list
   // (the others are certainly open).
-  const PairSpan span = range_pairs(r, n_pairs);
+  const PairSpan span = range_pairs(static_cast<int>(r), n_pairs);
   const auto near_index = [&](std::size_t p) {
     return static_cast<std::size_t>(
         std::lower_bound(near.begin(), near.end(), static_cast<std::int32_t>(p)) - near.begin());
@@ -874,7 +874,7 @@ void Simulation::notify_observers() {
   }
 }
 
-// `count` steps in one parallel region (none on one thread). Each thread
+// `count` steps in one parallel region (see in_parallel). Each thread
 // runs: the first step's first half kick and drift, then per step: the
 // threads' largest displacements combined, the serial start of the step
 // (the end of the one before, the piston, the list checks), and the force

@@ -10,16 +10,19 @@
 
 #include <chrono>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 namespace impact::dem {
 namespace {
 
-// Runs `loops` for_each calls of n items (n varying from call to call when
-// vary_n) in one team of `team` threads, a barrier between calls, and
-// returns how often each item ran in each call.
-std::vector<std::vector<int>> run_loops(int team, int loops, std::size_t n, bool vary_n) {
-  WorkSharing work(team);
+// Runs `loops` for_each calls (each followed by a repeat() when
+// with_repeat) of n items (n varying from call to call when vary_n) on
+// `work` in one team of `team` threads, a barrier between calls, thread
+// `slow` taking 20 us per item, and returns how often each item ran in each
+// call.
+std::vector<std::vector<int>> run_loops(WorkSharing& work, int team, int loops, std::size_t n,
+                                        bool vary_n, int slow = -1, bool with_repeat = false) {
   std::vector<std::vector<int>> runs(static_cast<std::size_t>(loops));
 #pragma omp parallel num_threads(team)
   for (int call = 0; call < loops; ++call) {
@@ -27,13 +30,24 @@ std::vector<std::vector<int>> run_loops(int team, int loops, std::size_t n, bool
 #pragma omp single
     runs[static_cast<std::size_t>(call)].assign(items, 0);
     std::vector<int>& count = runs[static_cast<std::size_t>(call)];
-    work.for_each(items, [&](std::size_t k) {
+    const auto body = [&](std::size_t k) {
+      if (omp_get_thread_num() == slow) std::this_thread::sleep_for(std::chrono::microseconds(20));
 #pragma omp atomic
       ++count[k];
-    });
+    };
+    work.for_each(items, body);
 #pragma omp barrier
+    if (with_repeat) {
+      work.repeat(items, body);
+#pragma omp barrier
+    }
   }
   return runs;
+}
+
+std::vector<std::vector<int>> run_loops(int team, int loops, std::size_t n, bool vary_n) {
+  WorkSharing work(team);
+  return run_loops(work, team, loops, n, vary_n);
 }
 
 TEST(WorkSharing, EveryItemRunsOncePerLoop) {
@@ -43,6 +57,23 @@ TEST(WorkSharing, EveryItemRunsOncePerLoop) {
       for (const auto& count : runs) {
         for (const int c : count) ASSERT_EQ(c, 1) << "team " << team << " vary_n " << vary_n;
       }
+    }
+  }
+}
+
+// A team of another size than the one balanced (OpenMP may give fewer
+// threads than asked for) between balanced calls: first a team of 3 with a
+// slow thread, so that the split is uneven, then 2, then 3 again. The
+// balanced state must stay the same on all threads (a version keeping a
+// count of calls per thread ran items twice or never after the team of 2).
+TEST(WorkSharing, TeamSizeChangesKeepEveryItemOncePerLoop) {
+  WorkSharing work(3);
+  for (const auto& [team, loops, slow] :
+       {std::tuple{3, 40, 2}, std::tuple{2, 5, -1}, std::tuple{3, 24, -1}, std::tuple{2, 3, 1},
+        std::tuple{3, 17, 0}}) {
+    const auto runs = run_loops(work, team, loops, 32, false, slow, true);
+    for (const auto& count : runs) {
+      for (const int c : count) ASSERT_EQ(c, 2) << "team " << team;  // for_each + repeat
     }
   }
 }

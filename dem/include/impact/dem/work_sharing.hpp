@@ -47,8 +47,10 @@ namespace impact::dem {
 
 class WorkSharing {
  public:
-  // For teams of up to max_threads threads (a larger team falls back to
-  // a fixed round-robin split, which is still correct).
+  // Balances teams of exactly max_threads threads. Any other team (OpenMP
+  // may give fewer threads than asked for: OMP_DYNAMIC, a thread limit,
+  // nesting) takes an even split with no state, so that the balanced calls
+  // are always made by the same threads and their call counts agree.
   explicit WorkSharing(int max_threads = 1) { resize(max_threads); }
   WorkSharing(const WorkSharing& other) : WorkSharing(other.size_) {}
   WorkSharing& operator=(const WorkSharing& other) {
@@ -124,23 +126,22 @@ class WorkSharing {
     double seconds = 0.0;
   };
   struct alignas(64) Thread {
-    unsigned calls = 0;  // for_each calls so far in a team of more than one
+    unsigned calls = 0;  // balanced for_each calls so far
     Split split;
     std::size_t items = 0;  // since the last record
     double seconds = 0.0;
     Record published;
   };
 
-  // A team of one runs the loop alone; a team larger than this WorkSharing
-  // was made for, round-robin. True if it did either.
+  // A team of one runs the loop alone; a team of another size than this
+  // WorkSharing balances, an even split of contiguous segments. True if it
+  // did either.
   template <class Body>
   bool run_unshared(std::size_t n, int team, int t, Body& body) {
-    if (team == 1) {
-      for (std::size_t k = 0; k < n; ++k) body(k);
-      return true;
-    }
-    if (team <= size_ && team <= kMaxTeam) return false;
-    for (auto k = static_cast<std::size_t>(t); k < n; k += static_cast<std::size_t>(team)) body(k);
+    if (team > 1 && team == size_ && team <= kMaxTeam) return false;
+    const std::size_t front = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+    const std::size_t back = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
+    for (std::size_t k = front; k < back; ++k) body(k);
     return true;
   }
 
@@ -153,9 +154,9 @@ class WorkSharing {
 
   // Thread t's new split of n items, from every thread's record of the call
   // before this one if each has one with this n and team, else an even split.
-  // Threads with equal call counts have run the same calls (thread 0 is in
-  // every one), so such records come from one call, and every thread reads
-  // the same: the segments tile [0, n). The records are read only in the
+  // Every balanced call is made by the same size_ threads, so their call
+  // counts agree and such records come from one call, and every thread
+  // reads the same: the segments tile [0, n). The records are read only in the
   // call after one that published them: a split forced in another call (a
   // new n) could meet a faster thread publishing its record of that call.
   void split(std::size_t n, int team, int t) {
