@@ -50,9 +50,7 @@ Simulation::Simulation(System system, const SimulationParams& params)
     : system_(std::move(system)), params_(params) {
   validate_system();
   model_ = ContactModel(params_.material, params_.contact);
-  threads_ = resolve_threads(params_.threads);
-  work_.resize(threads_);
-  moved_.resize(static_cast<std::size_t>(threads_));
+  use_threads(params_.threads);
   update_sphere_constants();
   rebuild();
   check_initial_overlaps();
@@ -67,9 +65,7 @@ Simulation::Simulation(Restored, System system, const SimulationParams& params)
     : system_(std::move(system)), params_(params) {
   validate_system();
   model_ = ContactModel(params_.material, params_.contact);
-  threads_ = resolve_threads(params_.threads);
-  work_.resize(threads_);
-  moved_.resize(static_cast<std::size_t>(threads_));
+  use_threads(params_.threads);
   update_sphere_constants();
 }
 
@@ -228,6 +224,14 @@ void Simulation::update_weights() {
   for (std::size_t i = 0; i < s.size(); ++i) {
     for (int d = 0; d < 3; ++d) weight_[3 * i + d] = s.mass[i] * params_.gravity[d];
   }
+}
+
+// The thread count (0: the OpenMP default) and the per-thread state sized
+// for it.
+void Simulation::use_threads(int threads) {
+  threads_ = resolve_threads(threads);
+  work_.resize(threads_);
+  moved_.resize(static_cast<std::size_t>(threads_));
 }
 
 // ---------------------------------------------------------------------------
@@ -1081,9 +1085,7 @@ void Simulation::set_skin(double skin) {
 }
 
 void Simulation::set_threads(int threads) {
-  threads_ = resolve_threads(threads);
-  work_.resize(threads_);
-  moved_.resize(static_cast<std::size_t>(threads_));
+  use_threads(threads);
   params_.threads = threads;
 }
 

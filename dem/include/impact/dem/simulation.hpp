@@ -20,7 +20,7 @@
 // run(n) takes the steps up to the next one an observer sees in one OpenMP
 // parallel region, and fuses step 4 of one step with step 1 of the next
 // (sphere by sphere, the same operations in the same order). Each range
-// owns the spheres from its first pair's on, and a thread runs steps 3 and
+// owns the spheres from its first pair's i on, and a thread runs steps 3 and
 // 4 for the same ranges (work_sharing.hpp: contiguous runs, sized from the
 // threads' measured speeds), so that a sphere's data stays in one core's
 // cache. Every floating-point sum is taken in an order fixed by the pair
@@ -162,6 +162,7 @@ class Simulation {
   void validate_system() const;
   void check_time_step() const;
   void check_initial_overlaps() const;
+  void use_threads(int threads);
   void update_sphere_constants();
   void update_weights();
   void rebuild();
@@ -201,7 +202,8 @@ class Simulation {
   ContactModel model_;
   NeighborList list_;
   int threads_ = 1;
-  // the parallel loops' items (pair ranges, sphere blocks) among the threads
+  // the pair ranges among the threads (the per-sphere pass follows the pair
+  // loop's split)
   WorkSharing work_;
   // each thread's largest displacements in a step, one cache line each
   struct alignas(64) ThreadDisplacement {
