@@ -824,10 +824,10 @@ namespace {
 
 // Runs `body` (whose WorkSharing loops, barriers and single directives bind
 // to the innermost region) in one parallel region of `threads` threads, or
-// directly for one thread: an
-// OpenMP region with if(false) still costs a runtime call and a team. Inside
-// someone else's parallel region a region of its own is needed even for one
-// thread, or the directives would bind to the caller's team.
+// directly for one thread: an OpenMP region with if(false) still costs a
+// runtime call and a team. Inside someone else's parallel region a region of
+// its own is needed even for one thread, or the directives would bind to the
+// caller's team.
 template <class Body>
 void in_parallel(int threads, Body&& body) {
   if (threads > 1 || omp_in_parallel()) {
