@@ -231,6 +231,8 @@ void Simulation::update_weights() {
 void Simulation::use_threads(int threads) {
   threads_ = resolve_threads(threads);
   work_.resize(threads_);
+  barrier_.resize(threads_);
+  reads_done_.resize(threads_);
   moved_.resize(static_cast<std::size_t>(threads_));
 }
 
@@ -460,7 +462,7 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
   work_.for_each(kForceRanges, [&](std::size_t r) {
     pair_range_forces<kTsuji, kRecord>(r, spring_dt, damping_scale);
   });
-#pragma omp barrier
+  barrier_.arrive();
 }
 
 // Pair range r of pair_forces, in blocks of kBlock pairs: distances and the
@@ -634,8 +636,8 @@ double wall_contact(const Vec3& x, const Vec3& v, const Vec3& w, double r, doubl
 
 // Contacts of sphere i with the bottom wall and the piston (it is near one).
 template <bool kTsuji>
-void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
-                             Vec3& torque) {
+void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_scale,
+                             const Piston& piston, Vec3& force, Vec3& torque) {
   const Spheres& s = system_.spheres;
   const ContactParams& cp = params_.contact;
   const std::uint8_t near = near_wall_[i];
@@ -647,7 +649,6 @@ void Simulation::wall_forces(std::size_t i, double spring_dt, double damping_sca
     force += bottom_force_[i];
   }
   if (near & 2) {
-    const Piston& piston = system_.piston;
     piston_overlap_[i] =
         wall_contact<kTsuji>(s.position[i], s.velocity[i], s.spin[i], s.radius[i], piston.y, -1.0,
                              piston.velocity, wall_kn_[i], damping_scale * piston_damping_base_[i],
@@ -728,8 +729,8 @@ void body_forces_and_kick(std::size_t n, double* __restrict force, const double*
 // kick. With `next`, the block then goes on into the next step's first half
 // kick and drift (first_half_step) while its data is in cache: the same
 // operations in the same order as in a pass of their own.
-void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick,
-                               Displacement* next) {
+void Simulation::sphere_forces(double spring_dt, double damping_scale, const Piston& piston,
+                               bool kick, Displacement* next) {
   Spheres& s = system_.spheres;
   const std::uint8_t* __restrict near_wall = near_wall_.data();
   double* v = s.velocity.data()->data();
@@ -739,7 +740,9 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
   const bool tsuji = model_.tsuji();
   const double drag = params_.drag;
   const double half_dt = 0.5 * params_.time_step;
-  for_each_sphere_block([&](std::size_t r, std::size_t begin, std::size_t end) {
+  // (read by every thread in the serial start of the step: force_loops)
+  if (next) *next = Displacement{};
+  const auto block = [&](std::size_t r, std::size_t begin, std::size_t end) {
     const std::size_t k = 3 * begin, m = 3 * (end - begin);
     std::fill(force + k, force + k + m, 0.0);
     std::fill(torque + k, torque + k + m, 0.0);
@@ -755,15 +758,31 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, bool kick
     for (std::size_t i = begin; i < end; ++i) {
       if (!near_wall[i]) continue;
       if (tsuji) {
-        wall_forces<true>(i, spring_dt, damping_scale, s.force[i], s.torque[i]);
+        wall_forces<true>(i, spring_dt, damping_scale, piston, s.force[i], s.torque[i]);
       } else {
-        wall_forces<false>(i, spring_dt, damping_scale, s.force[i], s.torque[i]);
+        wall_forces<false>(i, spring_dt, damping_scale, piston, s.force[i], s.torque[i]);
       }
     }
     body_forces_and_kick(m, force + k, torque + k, weight_.data() + k, drag, v + k, w + k,
                          inv_mass_.data() + k, inv_inertia_.data() + k, half_dt, kick);
     if (next) first_half_step(begin, end, *next);
-  });
+  };
+  // First the spheres that no earlier thread's pair ranges reach, then,
+  // once those threads' pair loops are done, the others.
+  const std::size_t reached = spheres_reached_by_earlier_threads();
+  for_each_sphere_block(block, reached, system_.spheres.size());
+  barrier_.wait_for_earlier();
+  for_each_sphere_block(block, 0, reached);
+}
+
+// The end of the windows of the pair ranges of the threads before the
+// calling one in the per-sphere pass (0 for the first thread): the spheres
+// before it may need their sums.
+std::size_t Simulation::spheres_reached_by_earlier_threads() {
+  const std::size_t front = work_.repeat_segment(kForceRanges).front;
+  std::size_t reached = 0;
+  for (std::size_t q = 0; q < front; ++q) reached = std::max(reached, ranges_[q].end_sphere);
+  return reached;
 }
 
 // The first half kick and drift of spheres [begin, end), and their largest
@@ -781,20 +800,22 @@ void Simulation::first_half_step(std::size_t begin, std::size_t end, Displacemen
 }
 
 // Runs block(r, begin, end) over blocks [begin, end) of at most
-// kSphereBlock of the spheres each pair range r owns, with the ranges shared
-// among the threads as in the last pair loop.
+// kSphereBlock of the spheres each pair range r owns (those in [from, to)
+// only), with the ranges shared among the threads as in the last pair loop.
 template <class Block>
-void Simulation::for_each_sphere_block(Block&& block) {
+void Simulation::for_each_sphere_block(Block&& block, std::size_t from, std::size_t to) {
   work_.repeat(kForceRanges, [&](std::size_t r) {
     const ForceRange& range = ranges_[r];
-    for (std::size_t begin = range.own_begin; begin < range.own_end; begin += kSphereBlock) {
-      block(r, begin, std::min(range.own_end, begin + kSphereBlock));
+    const std::size_t end = std::min(range.own_end, to);
+    for (std::size_t begin = std::max(range.own_begin, from); begin < end; begin += kSphereBlock) {
+      block(r, begin, std::min(end, begin + kSphereBlock));
     }
   });
 }
 
-void Simulation::piston_forces_and_kick(bool kick) {
-  Piston& piston = system_.piston;
+// The piston's force (its contacts summed in piston_contact_force's order)
+// and, if `kick` and it is free, its second half kick.
+void Simulation::piston_forces_and_kick(Piston& piston, bool kick) const {
   if (piston.mode == PistonMode::kAbsent) {
     piston.force = 0.0;
     return;
@@ -808,8 +829,13 @@ void Simulation::piston_forces_and_kick(bool kick) {
 
 // The force loops, run by every thread of the team (see in_parallel); with
 // `next`, fused with the next step's first half (sphere_forces). Ends
-// without a barrier.
-void Simulation::force_loops(double spring_dt, bool kick, bool record, Displacement* next) {
+// without a barrier. A thread enters it done reading what the serial start
+// of the step reads (advance) and the per-sphere pass overwrites (the
+// threads' displacements, the piston's contact forces); it starts the
+// per-sphere pass once every thread is (reads_done_).
+void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick, bool record,
+                             Displacement* next) {
+  reads_done_.arrive();
   const double scale = model_.damping_scale();
   if (model_.tsuji()) {
     record ? pair_forces<true, true>(spring_dt, scale) : pair_forces<true, false>(spring_dt, scale);
@@ -817,32 +843,33 @@ void Simulation::force_loops(double spring_dt, bool kick, bool record, Displacem
     record ? pair_forces<false, true>(spring_dt, scale)
            : pair_forces<false, false>(spring_dt, scale);
   }
-  sphere_forces(spring_dt, scale, kick, next);
+  reads_done_.wait_for_others();
+  sphere_forces(spring_dt, scale, piston, kick, next);
 }
 
-namespace {
-
 // Runs `body` (whose WorkSharing loops, barriers and single directives bind
-// to the innermost region) in one parallel region of `threads` threads, or
-// directly for one thread: an OpenMP region with if(false) still costs a
-// runtime call and a team. Inside someone else's parallel region a region of
-// its own is needed even for one thread, or the directives would bind to the
-// caller's team.
+// to the innermost region) in one parallel region of threads_ threads, with
+// the team barriers' counts zeroed before it (no thread waits then, and the
+// fork orders the stores before the team's loads), or directly for one
+// thread: an OpenMP
+// region with if(false) still costs a runtime call and a team. Inside
+// someone else's parallel region a region of its own is needed even for one
+// thread, or the directives would bind to the caller's team.
 template <class Body>
-void in_parallel(int threads, Body&& body) {
-  if (threads > 1 || omp_in_parallel()) {
-#pragma omp parallel num_threads(threads)
+void Simulation::in_parallel(Body&& body) {
+  if (threads_ > 1 || omp_in_parallel()) {
+    barrier_.reset();
+    reads_done_.reset();
+#pragma omp parallel num_threads(threads_)
     body();
   } else {
     body();
   }
 }
 
-}  // namespace
-
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
-  in_parallel(threads_, [&] { force_loops(spring_dt, kick, true, nullptr); });
-  piston_forces_and_kick(kick);
+  in_parallel([&] { force_loops(spring_dt, system_.piston, kick, true, nullptr); });
+  piston_forces_and_kick(system_.piston, kick);
 }
 
 // ---------------------------------------------------------------------------
@@ -880,75 +907,112 @@ void Simulation::notify_observers() {
 
 // `count` steps in one parallel region (see in_parallel). Each thread
 // runs: the first step's first half kick and drift, then per step: the
-// threads' largest displacements combined, the serial start of the step
-// (the end of the one before, the piston, the list checks), and the force
-// loops, fused with the next step's first half. The pair results (the
-// only readers of which are the diagnostics, the observers and the
-// checkpoint) are written on the last step only.
+// serial start of the step (the end of the one before: the piston's force
+// and second half kick; then its first half and drift, the threads' largest
+// displacements combined and the list checks), the pair loop, and the
+// per-sphere pass fused with the next step's first half. Every thread runs
+// the serial start on its own copy of the state it changes (StepState) from
+// the same data in the same order, so that all copies stay equal and the
+// step needs only two barriers: after the per-sphere pass, and after the
+// pair loop. Only a list update, when due, is made by one thread, between
+// two more. The pair results (the only readers of which are the
+// diagnostics, the observers and the checkpoint) are written on the last
+// step only.
 void Simulation::advance(std::int64_t count) {
+  if (count <= 0) return;
   if (forces_stale_) {
     // Forces at the current state without advancing the springs (as LAMMPS's
     // setup does), so that the first half kick has a force to use.
     evaluate_forces(0.0, false);
     forces_stale_ = false;
   }
-  in_parallel(threads_, [&] {
+  in_parallel([&] {
+    StepState state{system_.piston, near_steps_, near_moved2_};
     // This thread's largest displacements, in its own cache line.
     Displacement& mine = moved_[static_cast<std::size_t>(omp_get_thread_num())].moved;
     mine = Displacement{};
-    for_each_sphere_block([&](std::size_t, std::size_t begin, std::size_t end) {
-      first_half_step(begin, end, mine);
-    });
+    for_each_sphere_block(
+        [&](std::size_t, std::size_t begin, std::size_t end) { first_half_step(begin, end, mine); },
+        0, system_.spheres.size());
     for (std::int64_t k = 0; k < count; ++k) {
-#pragma omp barrier
+      barrier_.wait();  // every sphere has moved
+      if (k > 0) piston_forces_and_kick(state.piston, true);
+      const ListUpdate update = start_step(state, combined_displacement());
+      if (update != ListUpdate::kNone) {
+        barrier_.wait();  // every thread has read what the update changes
 #pragma omp single
-      {
-        // (the largest of the threads' maxima: exact in any order)
-        Displacement moved;
-        for (int t = 0; t < omp_get_num_threads(); ++t) {
-          const Displacement& theirs = moved_[static_cast<std::size_t>(t)].moved;
-          moved.verlet2 = std::max(moved.verlet2, theirs.verlet2);
-          moved.near2 = std::max(moved.near2, theirs.near2);
+        {
+          commit(state);
+          update == ListUpdate::kRebuild ? rebuild() : update_near();
         }
-        if (k > 0) finish_step();
-        start_step(moved);
+        state.near_steps = near_steps_;
+        state.near_moved2 = near_moved2_;
       }
-      mine = Displacement{};
       const bool last = k + 1 == count;
-      force_loops(params_.time_step, true, last, last ? nullptr : &mine);
+      force_loops(params_.time_step, state.piston, true, last, last ? nullptr : &mine);
     }
+    // (every thread's copy is the same)
+    if (omp_get_thread_num() == 0) commit(state);
   });
+  for (std::int64_t k = 1; k < count; ++k) advance_clock();
   finish_step();
 }
 
+// The largest of the team's threads' displacements (exact in any order).
+Simulation::Displacement Simulation::combined_displacement() const {
+  Displacement moved;
+  for (int t = 0; t < omp_get_num_threads(); ++t) {
+    const Displacement& theirs = moved_[static_cast<std::size_t>(t)].moved;
+    moved.verlet2 = std::max(moved.verlet2, theirs.verlet2);
+    moved.near2 = std::max(moved.near2, theirs.near2);
+  }
+  return moved;
+}
+
 // The serial part of a step after the spheres' first half kick and drift,
-// which moved them `moved`: the piston's, then the Verlet list rebuilt if
-// a sphere or the piston has moved half the skin, or else the near list
-// (margin g) remade when due: every kNearPeriod steps, and a little before a
-// sphere has moved g/2, so that rounding cannot let a pair off it touch.
-void Simulation::start_step(const Displacement& moved) {
-  Piston& piston = system_.piston;
+// which moved them `moved`, on `state`: the piston's half kick and drift,
+// and which list update is due: the Verlet list rebuilt if a sphere or the
+// piston has moved half the skin, or else the near list (margin g) remade
+// every kNearPeriod steps, and a little before a sphere has moved g/2, so
+// that rounding cannot let a pair off it touch. Every thread of advance()
+// must come to the same decision (it does: the same operations on the same
+// values), or the threads would take different barriers and hang.
+Simulation::ListUpdate Simulation::start_step(StepState& state, const Displacement& moved) const {
+  Piston& piston = state.piston;
   const double dt = params_.time_step;
   if (piston.mode == PistonMode::kFree) {
     piston.velocity += 0.5 * dt * piston.force / piston.mass(system_.box);
   }
   if (piston.mode != PistonMode::kAbsent) piston.y += dt * piston.velocity;
   const double half_skin = 0.5 * params_.skin;
-  ++near_steps_;
-  near_moved2_ = moved.near2;
+  ++state.near_steps;
+  state.near_moved2 = moved.near2;
   const double near_limit = (1.0 - 1e-6) * 0.5 * list_.near_gap();
   if (moved.verlet2 > half_skin * half_skin ||
       std::abs(piston.y - piston_reference_y_) > half_skin) {
-    rebuild();
-  } else if (moved.near2 > near_limit * near_limit || near_steps_ >= kNearPeriod) {
-    update_near();
+    return ListUpdate::kRebuild;
   }
+  if (moved.near2 > near_limit * near_limit || state.near_steps >= kNearPeriod) {
+    return ListUpdate::kNear;
+  }
+  return ListUpdate::kNone;
+}
+
+// The step state of one thread's copy made the simulation's.
+void Simulation::commit(const StepState& state) {
+  system_.piston = state.piston;
+  near_steps_ = state.near_steps;
+  near_moved2_ = state.near_moved2;
 }
 
 // The serial end of a step, after its force loops: the piston's force and
 // second half kick, the clock.
 void Simulation::finish_step() {
-  piston_forces_and_kick(true);
+  piston_forces_and_kick(system_.piston, true);
+  advance_clock();
+}
+
+void Simulation::advance_clock() {
   system_.time += params_.time_step;
   ++system_.step;
 }

@@ -6,4 +6,5 @@ impact_add_test_suite(dem_tests
     test_engine.cpp
     test_validation.cpp
     test_work_sharing.cpp
+    test_team_barrier.cpp
   LIBS impact_dem GSL::gsl)

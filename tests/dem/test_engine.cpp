@@ -64,9 +64,10 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalTrajectories) {
 
 // The same on the benchmark bed (3120 spheres, ~9900 pairs: every one of
 // the kForceRanges pair ranges is busy, so the threads' split moves with
-// their timings), carrying a pulse from the piston, run with 1, 2 and 3
-// threads and with the thread count changed half-way; the steps are taken
-// both by run() and by step().
+// their timings), carrying a pulse from the piston, run with 1, 2, 3 and 4
+// threads (middle threads with neighbours on both sides) and with the
+// thread count changed half-way; the steps are taken both by run() and by
+// step().
 TEST(Determinism, BenchBedGivesBitwiseIdenticalTrajectoriesForAnyThreadCount) {
   const std::string bed = std::string(IMPACT_DATA_DIR) + "/dem/column_1kPa.h5";
   auto pulse = [&](int threads, int later_threads) {
@@ -80,7 +81,8 @@ TEST(Determinism, BenchBedGivesBitwiseIdenticalTrajectoriesForAnyThreadCount) {
   };
   const Simulation one = pulse(1, 1);
   EXPECT_GT(one.contacts().size(), 5000u);
-  for (const auto& [threads, later] : {std::pair{2, 2}, std::pair{3, 3}, std::pair{2, 1}}) {
+  for (const auto& [threads, later] :
+       {std::pair{2, 2}, std::pair{3, 3}, std::pair{4, 4}, std::pair{2, 1}}) {
     SCOPED_TRACE(::testing::Message() << threads << " then " << later << " threads");
     expect_same_state(one, pulse(threads, later));
   }

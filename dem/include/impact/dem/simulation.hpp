@@ -23,10 +23,15 @@
 // owns the spheres from its first pair's i on, and a thread runs steps 3 and
 // 4 for the same ranges (work_sharing.hpp: contiguous runs, sized from the
 // threads' measured speeds), so that a sphere's data stays in one core's
-// cache. Every floating-point sum is taken in an order fixed by the pair
-// list and kForceRanges, never by the threads, so trajectories are bitwise
-// the same for any number of OpenMP threads. The pair loop uses at most
-// kForceRanges threads.
+// cache. The threads meet at one barrier per step (team_barrier.hpp), after
+// step 4; each then runs the serial parts (step 5, the piston's part of
+// step 1, the checks of step 2) itself on its own copy of the state they
+// change, and only a list update, when due, is made by one thread. After
+// step 3 a thread waits only for the threads before it, and only before the
+// spheres their ranges reach (pairs have i < j). Every floating-point sum is
+// taken in an order fixed by the pair list and kForceRanges, never by the
+// threads, so trajectories are bitwise the same for any number of OpenMP
+// threads. The pair loop uses at most kForceRanges threads.
 //
 // Bad input (non-positive radius, density, modulus or time step; Poisson
 // ratio outside (-1, 0.5); initial overlaps beyond a tolerance; a time step
@@ -42,6 +47,7 @@
 #include "impact/dem/contact_model.hpp"
 #include "impact/dem/neighbor_list.hpp"
 #include "impact/dem/system.hpp"
+#include "impact/dem/team_barrier.hpp"
 #include "impact/dem/work_sharing.hpp"
 
 namespace impact::dem {
@@ -175,26 +181,43 @@ class Simulation {
   struct Displacement {
     double verlet2 = 0.0, near2 = 0.0;
   };
+  // The state the serial part of a step changes, of which every thread of
+  // the step loop keeps its own copy (advance), and the list update it finds
+  // due.
+  struct StepState {
+    Piston piston;
+    std::int64_t near_steps;
+    double near_moved2;
+  };
+  enum class ListUpdate { kNone, kNear, kRebuild };
   // `count` steps; the pair results (PairResult) are written on the last.
   void advance(std::int64_t count);
-  void start_step(const Displacement& moved);
+  Displacement combined_displacement() const;
+  ListUpdate start_step(StepState& state, const Displacement& moved) const;
+  void commit(const StepState& state);
   void finish_step();
+  void advance_clock();
   bool observer_due(std::int64_t step) const;
   void notify_observers();
+  template <class Body>
+  void in_parallel(Body&& body);
   void evaluate_forces(double spring_dt, bool kick);
-  void force_loops(double spring_dt, bool kick, bool record, Displacement* next);
+  void force_loops(double spring_dt, const Piston& piston, bool kick, bool record,
+                   Displacement* next);
   template <bool kTsuji, bool kRecord>
   void pair_forces(double spring_dt, double damping_scale);
   template <bool kTsuji, bool kRecord>
   void pair_range_forces(std::size_t r, double spring_dt, double damping_scale);
   template <bool kTsuji>
-  void wall_forces(std::size_t i, double spring_dt, double damping_scale, Vec3& force,
-                   Vec3& torque);
-  void sphere_forces(double spring_dt, double damping_scale, bool kick, Displacement* next);
+  void wall_forces(std::size_t i, double spring_dt, double damping_scale, const Piston& piston,
+                   Vec3& force, Vec3& torque);
+  void sphere_forces(double spring_dt, double damping_scale, const Piston& piston, bool kick,
+                     Displacement* next);
   void first_half_step(std::size_t begin, std::size_t end, Displacement& moved);
+  std::size_t spheres_reached_by_earlier_threads();
   template <class Block>
-  void for_each_sphere_block(Block&& block);
-  void piston_forces_and_kick(bool kick);
+  void for_each_sphere_block(Block&& block, std::size_t from, std::size_t to);
+  void piston_forces_and_kick(Piston& piston, bool kick) const;
   Piston& controlled_piston(double value, const char* what);
 
   System system_;
@@ -205,6 +228,9 @@ class Simulation {
   // the pair ranges among the threads (the per-sphere pass follows the pair
   // loop's split)
   WorkSharing work_;
+  // the ends of the per-sphere pass and of the pair loop (barrier_); the
+  // threads done reading the step's shared state (reads_done_; force_loops)
+  TeamBarrier barrier_, reads_done_;
   // each thread's largest displacements in a step, one cache line each
   struct alignas(64) ThreadDisplacement {
     Displacement moved;

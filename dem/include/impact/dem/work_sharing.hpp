@@ -93,11 +93,19 @@ class WorkSharing {
     const int team = omp_get_num_threads(), t = omp_get_thread_num();
     if (run_unshared(n, team, t, body)) return;
     Thread& me = threads_[t];
-    if (me.split.n != n || me.split.team != team) {
-      me.split = Split{n, team, 1.0 / team, n * static_cast<std::size_t>(t) / team,
-                       n * static_cast<std::size_t>(t + 1) / team};
-    }
-    run_own(me, body);  // its time counts with the for_each's: both end at a barrier
+    keep_split(n, team, t);
+    run_own(me, body);  // its time counts with the for_each's
+  }
+
+  // The items [front, back) the calling thread takes in repeat(n, ...).
+  struct Segment {
+    std::size_t front, back;
+  };
+  Segment repeat_segment(std::size_t n) {
+    const int team = omp_get_num_threads(), t = omp_get_thread_num();
+    if (!balanced(team)) return even_segment(n, team, t);
+    const Split& split = keep_split(n, team, t);
+    return {split.front, split.back};
   }
 
  private:
@@ -138,11 +146,26 @@ class WorkSharing {
   // did either.
   template <class Body>
   bool run_unshared(std::size_t n, int team, int t, Body& body) {
-    if (team > 1 && team == size_ && team <= kMaxTeam) return false;
-    const std::size_t front = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
-    const std::size_t back = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
-    for (std::size_t k = front; k < back; ++k) body(k);
+    if (balanced(team)) return false;
+    const Segment even = even_segment(n, team, t);
+    for (std::size_t k = even.front; k < even.back; ++k) body(k);
     return true;
+  }
+  bool balanced(int team) const { return team > 1 && team == size_ && team <= kMaxTeam; }
+  static Segment even_segment(std::size_t n, int team, int t) {
+    const auto size = static_cast<std::size_t>(team);
+    return {n * static_cast<std::size_t>(t) / size, n * static_cast<std::size_t>(t + 1) / size};
+  }
+
+  // Thread t's split of the last for_each of n items in a team of `team`,
+  // or if there was none an even one.
+  const Split& keep_split(std::size_t n, int team, int t) {
+    Split& split = threads_[t].split;
+    if (split.n != n || split.team != team) {
+      const Segment even = even_segment(n, team, t);
+      split = Split{n, team, 1.0 / team, even.front, even.back};
+    }
+    return split;
   }
 
   template <class Body>
