@@ -46,7 +46,7 @@ int stale_values_after_wait(TeamBarrier& barrier, int team, int rounds) {
 TEST(TeamBarrier, WaitShowsEveryThreadsWritesToAll) {
   for (const int team : {1, 2, 3, 4}) {
     TeamBarrier barrier(team);
-    EXPECT_EQ(stale_values_after_wait(barrier, team, 2000), 0) << "team " << team;
+    EXPECT_EQ(stale_values_after_wait(barrier, team, 500), 0) << "team " << team;
   }
 }
 

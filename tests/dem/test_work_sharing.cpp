@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <tuple>
@@ -130,6 +131,7 @@ TEST(WorkSharing, SplitFollowsTheThreadsSpeeds) {
   constexpr std::size_t n = 32;
   WorkSharing work(2);
   std::size_t slow_segment = 0;
+  bool segment_reported = true;
 #pragma omp parallel num_threads(2)
   {
     for (int call = 0; call < 160; ++call) {
@@ -138,11 +140,23 @@ TEST(WorkSharing, SplitFollowsTheThreadsSpeeds) {
       });
 #pragma omp barrier
     }
-    std::size_t mine = 0;
-    work.repeat(n, [&](std::size_t) { ++mine; });
+    std::size_t mine = 0, first = n, end = 0;
+    work.repeat(n, [&](std::size_t k) {
+      ++mine;
+      first = std::min(first, k);
+      end = std::max(end, k + 1);
+    });
+    // repeat_segment names the segment repeat() ran (the engine's per-sphere
+    // pass relies on it to know which spheres other threads' ranges reach).
+    const WorkSharing::Segment segment = work.repeat_segment(n);
+    if (mine > 0 && (segment.front != first || segment.back != end)) {
+#pragma omp atomic write
+      segment_reported = false;
+    }
     if (omp_get_thread_num() == 1) slow_segment = mine;
   }
   EXPECT_LT(slow_segment, 8u);
+  EXPECT_TRUE(segment_reported);
 }
 
 }  // namespace

@@ -211,7 +211,7 @@ class WorkSharing {
     const auto boundary = [&](int u) -> std::size_t {
       if (u == 0) return 0;
       if (u == team) return n;
-      if (!valid) return n * static_cast<std::size_t>(u) / team;
+      if (!valid) return even_segment(n, team, u).front;
       double before = 0.0;
       for (int v = 0; v < u; ++v) before += shares[v];
       const double desired = before * static_cast<double>(n);
