@@ -9,9 +9,11 @@
 // the counter by every thread in turn and then the release flag. On the
 // 2-vCPU machine of the README a line takes about 1000 TSC cycles to cross
 // one way; an OpenMP barrier there costs about 3000 (docs/dem-engine.md,
-// "Measured"). This is the "one flag per thread" barrier of Mellor-Crummey
-// & Scott (1991, ACM Trans. Comput. Syst. 9, 21), in its simplest,
-// all-to-all form, which suits the small teams of the engine.
+// "Measured"). For two threads this is the dissemination barrier of
+// Hensgen, Finkel & Manber (1988, Int. J. Parallel Program. 17, 1; see
+// Mellor-Crummey & Scott 1991, ACM Trans. Comput. Syst. 9, 21); for more it
+// is its all-to-all form (every thread reads every other's line, not
+// log2(n) of them), which suits the engine's small teams.
 //
 // Besides the barrier (wait), a thread may count an arrival without waiting
 // (arrive) and wait later: for all the others (wait_for_others), so that
