@@ -451,12 +451,14 @@ void Simulation::update_force_ranges() {
 }
 
 // The near list's pairs, run by every thread of the team (see in_parallel),
-// ending at a barrier. The Verlet list's blocks are split into kForceRanges
-// fixed ranges, each with its own sums (left zero by the previous
-// sphere_forces), so that no two threads add into one sum and each sum is
-// taken in ascending pair order whatever thread runs the range. The ranges
-// are shared among the threads by WorkSharing (work_sharing.hpp): each
-// thread a contiguous run of them, sized from the threads' measured speeds.
+// ending with the thread's arrival at barrier_ (no wait: sphere_forces waits
+// for the threads before it, the only ones whose sums it needs). The Verlet
+// list's blocks are split into kForceRanges fixed ranges, each with its own
+// sums (left zero by the previous sphere_forces), so that no two threads add
+// into one sum and each sum is taken in ascending pair order whatever thread
+// runs the range. The ranges are shared among the threads by WorkSharing
+// (work_sharing.hpp): each thread a contiguous run of them, sized from the
+// threads' measured speeds.
 template <bool kTsuji, bool kRecord>
 void Simulation::pair_forces(double spring_dt, double damping_scale) {
   work_.for_each(kForceRanges, [&](std::size_t r) {
@@ -905,19 +907,19 @@ void Simulation::notify_observers() {
   }
 }
 
-// `count` steps in one parallel region (see in_parallel). Each thread
-// runs: the first step's first half kick and drift, then per step: the
-// serial start of the step (the end of the one before: the piston's force
-// and second half kick; then its first half and drift, the threads' largest
-// displacements combined and the list checks), the pair loop, and the
-// per-sphere pass fused with the next step's first half. Every thread runs
-// the serial start on its own copy of the state it changes (StepState) from
-// the same data in the same order, so that all copies stay equal and the
-// step needs only two barriers: after the per-sphere pass, and after the
-// pair loop. Only a list update, when due, is made by one thread, between
-// two more. The pair results (the only readers of which are the
-// diagnostics, the observers and the checkpoint) are written on the last
-// step only.
+// `count` steps in one parallel region (see in_parallel). Each thread runs:
+// the first step's first half kick and drift, then per step: the serial start
+// of the step (the end of the one before: the piston's force and second half
+// kick; then its first half and drift, the threads' largest displacements
+// combined and the list checks), the pair loop, and the per-sphere pass fused
+// with the next step's first half. Every thread runs the serial start on its
+// own copy of the state it changes (StepState) from the same data in the same
+// order, so that all copies stay equal and the step needs one barrier, after
+// the per-sphere pass; after the pair loop a thread waits only for the
+// threads before it (sphere_forces). Only a list update, when due, is made by
+// one thread, between two more barriers. The pair results (the only readers
+// of which are the diagnostics, the observers and the checkpoint) are written
+// on the last step only.
 void Simulation::advance(std::int64_t count) {
   if (count <= 0) return;
   if (forces_stale_) {
