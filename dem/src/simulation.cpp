@@ -853,10 +853,9 @@ void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick, 
 // to the innermost region) in one parallel region of threads_ threads, with
 // the team barriers' counts zeroed before it (no thread waits then, and the
 // fork orders the stores before the team's loads), or directly for one
-// thread: an OpenMP
-// region with if(false) still costs a runtime call and a team. Inside
-// someone else's parallel region a region of its own is needed even for one
-// thread, or the directives would bind to the caller's team.
+// thread: an OpenMP region with if(false) still costs a runtime call and a
+// team. Inside someone else's parallel region a region of its own is needed
+// even for one thread, or the directives would bind to the caller's team.
 template <class Body>
 void Simulation::in_parallel(Body&& body) {
   if (threads_ > 1 || omp_in_parallel()) {
