@@ -7,7 +7,13 @@
 // Counters: ns_per_particle_step (wall time per sphere per step) and
 // threads (the OpenMP threads of the entry). Entries for 1 and 2 threads, for
 // the bed at rest (BM_ColumnStep, the figure) and carrying a pulse
-// (BM_ColumnPulse).
+// (BM_ColumnPulse). BM_ColumnSpeedup steps two copies of the bed at rest,
+// one on 1 thread and one on the entry's threads, in turns within each
+// iteration, so that a drift in the machine's speed (a shared VM's vCPUs
+// drift by tens of per cent within minutes, and not together: README,
+// "Performance") falls on both alike; its counter speedup is the ratio of
+// their times, the second figure, with ns_per_particle_step_1 and
+// ns_per_particle_step the two costs.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -23,21 +29,42 @@ std::string bed_path() {
   return env ? std::string(env) : std::string(IMPACT_DATA_DIR) + "/dem/column_1kPa.h5";
 }
 
-// Times sim.run(200) per iteration and reports the counters.
+// The bed with the paper's run time step, on `threads` OpenMP threads.
+impact::dem::Simulation bed(int threads) {
+  impact::dem::Simulation sim = impact::dem::load_checkpoint(bed_path(), threads);
+  sim.set_time_step(2e-7);
+  return sim;
+}
+
+constexpr int kStepsPerIteration = 200;
+
+// The wall time of sim.run(kStepsPerIteration) [s].
+double timed_run(impact::dem::Simulation& sim) {
+  const auto start = std::chrono::steady_clock::now();
+  sim.run(kStepsPerIteration);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  return elapsed.count();
+}
+
+// Nanoseconds per sphere per step of `seconds` spent in the state's
+// iterations of kStepsPerIteration steps each.
+double ns_per_particle_step(const benchmark::State& state, const impact::dem::Simulation& sim,
+                            double seconds) {
+  const double particle_steps = static_cast<double>(state.iterations()) * kStepsPerIteration *
+                                static_cast<double>(sim.spheres().size());
+  return 1e9 * seconds / particle_steps;
+}
+
+// Times sim.run(kStepsPerIteration) per iteration and reports the counters.
 void time_steps(benchmark::State& state, impact::dem::Simulation& sim) {
-  constexpr int kStepsPerIteration = 200;
   sim.run(20);  // warm the caches and the OpenMP team
   double seconds = 0.0;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    sim.run(kStepsPerIteration);
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    state.SetIterationTime(elapsed.count());
-    seconds += elapsed.count();
+    const double elapsed = timed_run(sim);
+    state.SetIterationTime(elapsed);
+    seconds += elapsed;
   }
-  const double particle_steps = static_cast<double>(state.iterations()) * kStepsPerIteration *
-                                static_cast<double>(sim.spheres().size());
-  state.counters["ns_per_particle_step"] = 1e9 * seconds / particle_steps;
+  state.counters["ns_per_particle_step"] = ns_per_particle_step(state, sim, seconds);
   state.counters["threads"] = sim.threads();
   state.counters["spheres"] = static_cast<double>(sim.spheres().size());
   state.counters["pairs"] = static_cast<double>(sim.neighbor_list().pairs().size());
@@ -47,20 +74,35 @@ void time_steps(benchmark::State& state, impact::dem::Simulation& sim) {
 
 // The settled bed at rest (the benchmark).
 void BM_ColumnStep(benchmark::State& state) {
-  impact::dem::Simulation sim =
-      impact::dem::load_checkpoint(bed_path(), static_cast<int>(state.range(0)));
-  sim.set_time_step(2e-7);
+  impact::dem::Simulation sim = bed(static_cast<int>(state.range(0)));
   time_steps(state, sim);
 }
 
 // The same bed carrying a pulse: the piston is given 1 m/s downwards (the
 // paper's compression runs), so grains move and the near list is wider.
 void BM_ColumnPulse(benchmark::State& state) {
-  impact::dem::Simulation sim =
-      impact::dem::load_checkpoint(bed_path(), static_cast<int>(state.range(0)));
-  sim.set_time_step(2e-7);
+  impact::dem::Simulation sim = bed(static_cast<int>(state.range(0)));
   sim.kick_piston(-1.0);
   time_steps(state, sim);
+}
+
+// The bed at rest on 1 thread and on state.range(0) threads, in turns
+// (iteration time: the second's).
+void BM_ColumnSpeedup(benchmark::State& state) {
+  impact::dem::Simulation one = bed(1), team = bed(static_cast<int>(state.range(0)));
+  one.run(20);  // warm the caches and the OpenMP team
+  team.run(20);
+  double one_seconds = 0.0, team_seconds = 0.0;
+  for (auto _ : state) {
+    one_seconds += timed_run(one);
+    const double elapsed = timed_run(team);
+    state.SetIterationTime(elapsed);
+    team_seconds += elapsed;
+  }
+  state.counters["ns_per_particle_step_1"] = ns_per_particle_step(state, one, one_seconds);
+  state.counters["ns_per_particle_step"] = ns_per_particle_step(state, team, team_seconds);
+  state.counters["speedup"] = one_seconds / team_seconds;
+  state.counters["threads"] = team.threads();
 }
 
 BENCHMARK(BM_ColumnStep)
@@ -75,6 +117,7 @@ BENCHMARK(BM_ColumnPulse)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+BENCHMARK(BM_ColumnSpeedup)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
 }  // namespace
 
