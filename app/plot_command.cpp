@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "command_registry.hpp"
 #include "commands.hpp"
 #include "impact/missions/figures.hpp"
@@ -117,6 +119,25 @@ void run_plot_laws(const LawsPlotOptions& options) {
     f.measured = std::move(points);
     return f;
   };
+  // The pulses of the U_p laws as fit_study takes them (dem/experiments
+  // calibration_writer.hpp): those at --peak-law-pressure or, when fewer
+  // than two are, every pulse; `which` says which it was.
+  const auto peak_points = [&](const char* x_column, std::string& which) {
+    missions::MeasuredPoints at =
+        missions::read_csv_points(options.data, x_column, "peak_speed_m_s", "confining_pressure_pa",
+                                  options.peak_law_pressure);
+    if (at.x.size() >= 2) {
+      which = fmt::format("pulses at P_c = {:g} Pa", options.peak_law_pressure);
+      return at;
+    }
+    which = fmt::format("every pulse: fewer than two at P_c = {:g} Pa", options.peak_law_pressure);
+    return missions::read_csv_points(options.data, x_column, "peak_speed_m_s");
+  };
+  std::string energy_pulses, momentum_pulses;
+  missions::MeasuredPoints energy_points =
+      peak_points("impactor_energy_per_area_j_m2", energy_pulses);
+  missions::MeasuredPoints momentum_points =
+      peak_points("impactor_momentum_per_area_kg_m_s", momentum_pulses);
   std::vector<std::string> files;
   const auto draw = [&](const missions::PowerLawFigure& f, const char* suffix) {
     for (const std::string& file : missions::plot_power_law(f, options.output + suffix, formats))
@@ -126,18 +147,13 @@ void run_plot_laws(const LawsPlotOptions& options) {
               "induced pressure P_i (Pa)", &scaling::induced_pressure_law,
               missions::read_csv_points(options.data, "piston_speed_m_s", "induced_pressure_pa")),
        "_induced_pressure");
-  draw(figure("Speed of the energy peak", "U_p = k E*^alpha", "impactor energy per area E* (J/m^2)",
-              "peak speed U_p (m/s)", &scaling::peak_speed_energy_law,
-              missions::read_csv_points(options.data, "impactor_energy_per_area_j_m2",
-                                        "peak_speed_m_s", "confining_pressure_pa",
-                                        options.peak_law_pressure)),
+  draw(figure(("Speed of the energy peak, " + energy_pulses).c_str(), "U_p = k E*^alpha",
+              "impactor energy per area E* (J/m^2)", "peak speed U_p (m/s)",
+              &scaling::peak_speed_energy_law, std::move(energy_points)),
        "_peak_energy");
-  draw(figure("Speed of the energy peak", "U_p = k M*^beta",
+  draw(figure(("Speed of the energy peak, " + momentum_pulses).c_str(), "U_p = k M*^beta",
               "impactor momentum per area M* (kg/(m s))", "peak speed U_p (m/s)",
-              &scaling::peak_speed_momentum_law,
-              missions::read_csv_points(options.data, "impactor_momentum_per_area_kg_m_s",
-                                        "peak_speed_m_s", "confining_pressure_pa",
-                                        options.peak_law_pressure)),
+              &scaling::peak_speed_momentum_law, std::move(momentum_points)),
        "_peak_momentum");
   report(files);
 }
@@ -189,8 +205,10 @@ void setup_plot(CLI::App& app) {
   CLI::App* l = add_plot_subcommand(
       *plot, "laws",
       "The power laws fitted to DEM runs: P_i (Pa) against v_c (m/s) over the compressions, U_p "
-      "(m/s) against E* (J/m^2) and M* (kg/(m s)) over the pulses at --peak-law-pressure, each "
-      "with the law of --calibration and of --reference; three figures <output>_*.",
+      "(m/s) against E* (J/m^2) and M* (kg/(m s)) over the pulses at --peak-law-pressure (every "
+      "pulse when fewer than two are there, as the fit takes them), each with the law of "
+      "--calibration and of --reference; three figures <output>_*. Runs with a value <= 0 "
+      "are not drawn (log axes) and are counted in the legend.",
       *laws, "figures/dem_laws");
   l->add_option("--data", laws->data, "DEM summary CSV (impact dem analyze / sweep)")->required();
   l->add_option("--reference", laws->reference, "Calibration to compare with")

@@ -171,10 +171,11 @@ namespace {
 
 // Reads the rows of `path` whose named columns are all non-empty; `columns`
 // lists, for each wanted value, the header names accepted for it (the first
-// found wins). Every kept value must be a positive finite number.
+// found wins). Every kept value must be a finite number, and unless
+// `allow_non_positive`, a positive one.
 std::vector<std::vector<double>> read_csv_columns(
     const std::string& path, const std::vector<std::vector<std::string>>& columns,
-    const std::string& description) {
+    const std::string& description, bool allow_non_positive = false) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": no such file");
   std::string line;
@@ -210,9 +211,9 @@ std::vector<std::vector<double>> read_csv_columns(
       const std::string& text = cells[static_cast<std::size_t>(index[c])];
       char* end = nullptr;
       const double value = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || !std::isfinite(value) || value <= 0.0) {
-        throw InputError(
-            fmt::format("{}:{}: expected a positive number, got '{}'", path, line_number, text));
+      if (end == text.c_str() || !std::isfinite(value) || (value <= 0.0 && !allow_non_positive)) {
+        throw InputError(fmt::format("{}:{}: expected a {}number, got '{}'", path, line_number,
+                                     allow_non_positive ? "" : "positive ", text));
       }
       values[c].push_back(value);
     }
@@ -240,15 +241,19 @@ MeasuredPoints read_csv_points(const std::string& path, const std::string& x_col
   if (!filter_column.empty()) columns.push_back({filter_column});
   const std::string description = "the columns " + x_column + " and " + y_column +
                                   (filter_column.empty() ? "" : " and " + filter_column);
-  const auto values = read_csv_columns(path, columns, description);
+  const auto values = read_csv_columns(path, columns, description, true);
   MeasuredPoints points;
   for (std::size_t k = 0; k < values[0].size(); ++k) {
     if (!filter_column.empty() && std::abs(values[2][k] / filter_value - 1.0) > 1e-6) continue;
+    if (!(values[0][k] > 0.0 && values[1][k] > 0.0)) {
+      ++points.left_out;
+      continue;
+    }
     points.x.push_back(values[0][k]);
     points.y.push_back(values[1][k]);
   }
-  if (points.x.empty()) {
-    throw InputError(fmt::format("{}: no row with {} = {:g}", path, filter_column, filter_value));
+  if (points.x.empty() && filter_column.empty()) {
+    throw InputError(fmt::format("{}: no row with positive {} and {}", path, x_column, y_column));
   }
   return points;
 }
@@ -256,6 +261,9 @@ MeasuredPoints read_csv_points(const std::string& path, const std::string& x_col
 std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
                                         const std::string& output_base,
                                         const std::vector<FigureFormat>& formats) {
+  if (figure.measured.x.empty()) {
+    throw InputError("no measured points to draw in the figure '" + figure.title + "'");
+  }
   const auto [x_low, x_high] =
       std::minmax_element(figure.measured.x.begin(), figure.measured.x.end());
   // Half a decade beyond the points on each side.
@@ -270,7 +278,12 @@ std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
   };
   items.push_back(law_item(figure.fitted, figure.fitted_label, "lw 2 lc rgb 'dark-red'"));
   items.push_back(law_item(figure.reference, figure.reference_label, "lw 2 dt 2 lc rgb 'navy'"));
-  items.push_back("$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'measured'");
+  const std::string measured_label =
+      figure.measured.left_out == 0
+          ? std::string("measured")
+          : fmt::format("measured ({} with a value <= 0 not drawn)", figure.measured.left_out);
+  items.push_back("$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title " +
+                  quoted(measured_label) + " noenhanced");
   body += fmt::format(
       "set logscale xy\n"
       "set xrange [{:g}:{:g}]\n"

@@ -117,6 +117,39 @@ TEST(PlanningCli, PlotCurvesWritesSvgAndPng) {
   EXPECT_TRUE(std::filesystem::exists(base + ".png"));
 }
 
+// plot laws draws the runs the fit takes (dem/experiments
+// calibration_writer.hpp): with fewer than two pulses at --peak-law-pressure
+// every pulse, said in the title; a compression whose P_i came out <= 0 is
+// not drawn (log axes) and is counted in the legend, not an error.
+TEST(PlanningCli, PlotLawsDrawsTheRunsTheFitTakes) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("planning_cli_laws_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string csv = (folder / "summary.csv").string();
+  {
+    std::ofstream out(csv);
+    out << "id,confining_pressure_pa,piston_speed_m_s,induced_pressure_pa,"
+           "impactor_energy_per_area_j_m2,impactor_momentum_per_area_kg_m_s,peak_speed_m_s\n"
+           "c1,100,0.01,120,,,\nc2,100,0.1,-3.5,,,\nc3,100,1,5400,,,\n"
+           "p1,100,,,1.5,2.1,250\np2,100,,,6,4.3,290\np3,10,,,3,3.0,270\n";
+  }
+  const std::string base = (folder / "laws").string();
+  const Outcome plot =
+      run_impact("plot laws --figure-format svg --data " + csv + " --output " + base);
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  std::ifstream induced(base + "_induced_pressure.svg"), energy(base + "_peak_energy.svg");
+  const std::string induced_svg{std::istreambuf_iterator<char>(induced), {}};
+  const std::string energy_svg{std::istreambuf_iterator<char>(energy), {}};
+  EXPECT_THAT(induced_svg, HasSubstr("1 with a value &lt;= 0 not drawn"));
+  EXPECT_THAT(energy_svg, HasSubstr("every pulse: fewer than two at P_c = 10 Pa"));
+  const Outcome at_100 = run_impact(
+      "plot laws --figure-format svg --peak-law-pressure 100 --data " + csv + " --output " + base);
+  ASSERT_EQ(at_100.status, 0) << at_100.err;
+  std::ifstream energy_100(base + "_peak_energy.svg");
+  EXPECT_THAT(std::string(std::istreambuf_iterator<char>(energy_100), {}),
+              HasSubstr("pulses at P_c = 100 Pa"));
+}
+
 struct BadPlanningInput {
   const char* arguments;
   const char* message;

@@ -94,11 +94,10 @@ TEST(Figures, PowerLawPointsFilteredByConfiningPressure) {
                                                 "peak_speed_m_s", "confining_pressure_pa", 10.0);
   EXPECT_EQ(points.x, (std::vector<double>{1.5, 6.0}));
   EXPECT_EQ(points.y, (std::vector<double>{250.0, 290.0}));
-  EXPECT_THAT(testing::input_error([&] {
-                read_csv_points(csv, "impactor_energy_per_area_j_m2", "peak_speed_m_s",
-                                "confining_pressure_pa", 1000.0);
-              }),
-              HasSubstr("confining_pressure_pa = 1000"));
+  // No row at 1000 Pa: empty (plot laws then falls back to every pulse).
+  EXPECT_TRUE(read_csv_points(csv, "impactor_energy_per_area_j_m2", "peak_speed_m_s",
+                              "confining_pressure_pa", 1000.0)
+                  .x.empty());
   PowerLawFigure figure;
   figure.title = "Speed of the energy peak";
   figure.law_text = "U_p = k E*^alpha";
@@ -116,6 +115,52 @@ TEST(Figures, PowerLawPointsFilteredByConfiningPressure) {
   for (const char* label : {"ours: 230 x^0.1", "paper: 236.7 x^0.11", "measured"}) {
     EXPECT_THAT(svg, HasSubstr(label));
   }
+}
+
+// A compression whose induced pressure came out zero or negative is left
+// out of a log-log figure, as the P_i fit leaves it out, and counted in the
+// legend; a cell that is not a number is still an error, and a figure with
+// nothing to draw says so.
+TEST(Figures, PowerLawPointsLeaveOutValuesAtOrBelowZero) {
+  const std::string csv = testing::temp_path("impact_figures_compressions.csv");
+  {
+    std::ofstream out(csv);
+    out << "id,piston_speed_m_s,induced_pressure_pa\n"
+           "a,0.01,120\nb,0.1,-3.5\nc,1,0\nd,2,5400\n";
+  }
+  const MeasuredPoints points = read_csv_points(csv, "piston_speed_m_s", "induced_pressure_pa");
+  EXPECT_EQ(points.x, (std::vector<double>{0.01, 2.0}));
+  EXPECT_EQ(points.y, (std::vector<double>{120.0, 5400.0}));
+  EXPECT_EQ(points.left_out, 2u);
+  PowerLawFigure figure;
+  figure.title = "Pressure induced by a compressing piston";
+  figure.law_text = "P_i = k v_c^m";
+  figure.fitted = {3000.0, 1.0};
+  figure.reference = figure.fitted;
+  figure.measured = points;
+  const std::vector<std::string> files =
+      plot_power_law(figure, output_base("power_law_left_out"), {FigureFormat::kSvg});
+  EXPECT_THAT(testing::read_text(files.at(0)), HasSubstr("2 with a value &lt;= 0 not drawn"));
+  figure.measured = MeasuredPoints{};
+  EXPECT_THAT(testing::input_error([&] {
+                plot_power_law(figure, output_base("power_law_empty"), {FigureFormat::kSvg});
+              }),
+              HasSubstr("no measured points"));
+
+  {
+    std::ofstream out(csv);
+    out << "id,piston_speed_m_s,induced_pressure_pa\na,0.01,120\nb,0.1,high\n";
+  }
+  EXPECT_THAT(testing::input_error(
+                  [&] { read_csv_points(csv, "piston_speed_m_s", "induced_pressure_pa"); }),
+              HasSubstr(":3: expected a number, got 'high'"));
+  {
+    std::ofstream out(csv);
+    out << "id,piston_speed_m_s,induced_pressure_pa\nb,0.1,-3.5\n";
+  }
+  EXPECT_THAT(testing::input_error(
+                  [&] { read_csv_points(csv, "piston_speed_m_s", "induced_pressure_pa"); }),
+              HasSubstr("no row with positive piston_speed_m_s and induced_pressure_pa"));
 }
 
 TEST(Figures, UncertaintyDistributionsNameEveryCase) {

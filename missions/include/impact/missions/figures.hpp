@@ -59,9 +59,14 @@ std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration
 // Positive (x, y) pairs from a CSV's columns named x_column and y_column
 // (header row; '#' lines skipped; rows with either cell empty skipped, as a
 // DEM summary leaves a compression's U_p empty). With filter_column, only the
-// rows whose value there equals filter_value (relative 1e-6) are kept.
+// rows whose value there equals filter_value (relative 1e-6) are kept, and
+// there may be none. A kept row whose x or y is zero or negative cannot be
+// drawn on log axes and is left out, counted in left_out (the DEM fits leave
+// such runs out too: dem/experiments calibration_writer.hpp). InputError: a
+// cell that is not a number; without filter_column, no point to return.
 struct MeasuredPoints {
   std::vector<double> x, y;
+  std::size_t left_out = 0;
 };
 MeasuredPoints read_csv_points(const std::string& path, const std::string& x_column,
                                const std::string& y_column, const std::string& filter_column = "",
