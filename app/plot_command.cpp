@@ -73,7 +73,7 @@ void run_plot_wave_speed(const WaveSpeedPlotOptions& options) {
   missions::find_gnuplot();
   const scaling::Calibration calibration =
       scaling::load_calibration(options.model.calibration_path);
-  std::optional<missions::MeasuredWaveSpeed> measured;
+  std::optional<missions::MeasuredPoints> measured;
   if (!options.data.empty()) measured = missions::read_wave_speed_csv(options.data);
   report(missions::plot_wave_speed(calibration, measured ? &*measured : nullptr, options.output,
                                    formats));
@@ -103,7 +103,7 @@ void run_plot_laws(const LawsPlotOptions& options) {
   missions::find_gnuplot();
   const scaling::Calibration fitted = scaling::load_calibration(options.model.calibration_path);
   const scaling::Calibration reference = scaling::load_calibration(options.reference);
-  const auto figure = [&](const char* title, const char* law, const char* x_label,
+  const auto figure = [&](const std::string& title, const char* law, const char* x_label,
                           const char* y_label,
                           scaling::PowerLaw (*law_of)(const scaling::Calibration&),
                           missions::MeasuredPoints points) {
@@ -147,11 +147,11 @@ void run_plot_laws(const LawsPlotOptions& options) {
               "induced pressure P_i (Pa)", &scaling::induced_pressure_law,
               missions::read_csv_points(options.data, "piston_speed_m_s", "induced_pressure_pa")),
        "_induced_pressure");
-  draw(figure(("Speed of the energy peak, " + energy_pulses).c_str(), "U_p = k E*^alpha",
+  draw(figure("Speed of the energy peak, " + energy_pulses, "U_p = k E*^alpha",
               "impactor energy per area E* (J/m^2)", "peak speed U_p (m/s)",
               &scaling::peak_speed_energy_law, std::move(energy_points)),
        "_peak_energy");
-  draw(figure(("Speed of the energy peak, " + momentum_pulses).c_str(), "U_p = k M*^beta",
+  draw(figure("Speed of the energy peak, " + momentum_pulses, "U_p = k M*^beta",
               "impactor momentum per area M* (kg/(m s))", "peak speed U_p (m/s)",
               &scaling::peak_speed_momentum_law, std::move(momentum_points)),
        "_peak_momentum");

@@ -171,11 +171,10 @@ namespace {
 
 // Reads the rows of `path` whose named columns are all non-empty; `columns`
 // lists, for each wanted value, the header names accepted for it (the first
-// found wins). Every kept value must be a finite number, and unless
-// `allow_non_positive`, a positive one.
+// found wins). Every kept value must be a finite number.
 std::vector<std::vector<double>> read_csv_columns(
     const std::string& path, const std::vector<std::vector<std::string>>& columns,
-    const std::string& description, bool allow_non_positive = false) {
+    const std::string& description) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": no such file");
   std::string line;
@@ -211,9 +210,9 @@ std::vector<std::vector<double>> read_csv_columns(
       const std::string& text = cells[static_cast<std::size_t>(index[c])];
       char* end = nullptr;
       const double value = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || !std::isfinite(value) || (value <= 0.0 && !allow_non_positive)) {
-        throw InputError(fmt::format("{}:{}: expected a {}number, got '{}'", path, line_number,
-                                     allow_non_positive ? "" : "positive ", text));
+      if (end == text.c_str() || !std::isfinite(value)) {
+        throw InputError(
+            fmt::format("{}:{}: expected a number, got '{}'", path, line_number, text));
       }
       values[c].push_back(value);
     }
@@ -222,16 +221,40 @@ std::vector<std::vector<double>> read_csv_columns(
   return values;
 }
 
+// Adds (x, y) to `points` if both are positive, else counts it left out.
+void add_point(MeasuredPoints& points, double x, double y) {
+  if (x > 0.0 && y > 0.0) {
+    points.x.push_back(x);
+    points.y.push_back(y);
+  } else {
+    ++points.left_out;
+  }
+}
+
+// The gnuplot item drawing the datablock $measured of `points`, its legend
+// counting the points left out.
+std::string measured_item(const MeasuredPoints& points) {
+  const std::string label =
+      points.left_out == 0
+          ? std::string("measured")
+          : fmt::format("measured ({} with a value <= 0 not drawn)", points.left_out);
+  return "$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title " + quoted(label) +
+         " noenhanced";
+}
+
 }  // namespace
 
-MeasuredWaveSpeed read_wave_speed_csv(const std::string& path) {
+MeasuredPoints read_wave_speed_csv(const std::string& path) {
   // A DEM summary (dem/experiments) names the stable pressure P_s = P_c + P_i,
   // the pressure of the v_w law; any other table may call it pressure_pa.
   // Rows without both values (a DEM summary's pulse runs) are skipped.
   const auto values =
       read_csv_columns(path, {{"stable_pressure_pa", "pressure_pa"}, {"wave_speed_m_s"}},
                        "the columns pressure_pa and wave_speed_m_s");
-  return {values[0], values[1]};
+  MeasuredPoints points;
+  for (std::size_t k = 0; k < values[0].size(); ++k) add_point(points, values[0][k], values[1][k]);
+  if (points.x.empty()) throw InputError(path + ": no row with positive pressure and wave speed");
+  return points;
 }
 
 MeasuredPoints read_csv_points(const std::string& path, const std::string& x_column,
@@ -241,16 +264,11 @@ MeasuredPoints read_csv_points(const std::string& path, const std::string& x_col
   if (!filter_column.empty()) columns.push_back({filter_column});
   const std::string description = "the columns " + x_column + " and " + y_column +
                                   (filter_column.empty() ? "" : " and " + filter_column);
-  const auto values = read_csv_columns(path, columns, description, true);
+  const auto values = read_csv_columns(path, columns, description);
   MeasuredPoints points;
   for (std::size_t k = 0; k < values[0].size(); ++k) {
     if (!filter_column.empty() && std::abs(values[2][k] / filter_value - 1.0) > 1e-6) continue;
-    if (!(values[0][k] > 0.0 && values[1][k] > 0.0)) {
-      ++points.left_out;
-      continue;
-    }
-    points.x.push_back(values[0][k]);
-    points.y.push_back(values[1][k]);
+    add_point(points, values[0][k], values[1][k]);
   }
   if (points.x.empty() && filter_column.empty()) {
     throw InputError(fmt::format("{}: no row with positive {} and {}", path, x_column, y_column));
@@ -278,12 +296,7 @@ std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
   };
   items.push_back(law_item(figure.fitted, figure.fitted_label, "lw 2 lc rgb 'dark-red'"));
   items.push_back(law_item(figure.reference, figure.reference_label, "lw 2 dt 2 lc rgb 'navy'"));
-  const std::string measured_label =
-      figure.measured.left_out == 0
-          ? std::string("measured")
-          : fmt::format("measured ({} with a value <= 0 not drawn)", figure.measured.left_out);
-  items.push_back("$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title " +
-                  quoted(measured_label) + " noenhanced");
+  items.push_back(measured_item(figure.measured));
   body += fmt::format(
       "set logscale xy\n"
       "set xrange [{:g}:{:g}]\n"
@@ -300,7 +313,7 @@ std::vector<std::string> plot_power_law(const PowerLawFigure& figure,
 }
 
 std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration,
-                                         const MeasuredWaveSpeed* measured,
+                                         const MeasuredPoints* measured,
                                          const std::string& output_base,
                                          const std::vector<FigureFormat>& formats) {
   const std::vector<scaling::WaveSpeedLaw> laws = scaling::wave_speed_laws(calibration);
@@ -309,10 +322,9 @@ std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration
   }
   double p_min = 0.1, p_max = 5e4;  // the paper's confining pressures
   if (measured != nullptr) {
-    p_min = std::min(p_min,
-                     *std::min_element(measured->pressure_pa.begin(), measured->pressure_pa.end()));
-    p_max = std::max(p_max,
-                     *std::max_element(measured->pressure_pa.begin(), measured->pressure_pa.end()));
+    const auto [low, high] = std::minmax_element(measured->x.begin(), measured->x.end());
+    p_min = std::min(p_min, *low);
+    p_max = std::max(p_max, *high);
   }
   std::string body;
   std::vector<std::string> items;
@@ -331,8 +343,8 @@ std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration
                                        laws[i].a_m2_s2, laws[i].b, laws[i].c))));
   }
   if (measured != nullptr) {
-    body += datablock("measured", measured->pressure_pa, measured->wave_speed_m_s);
-    items.push_back("$measured using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'measured'");
+    body += datablock("measured", measured->x, measured->y);
+    items.push_back(measured_item(*measured));
   }
   body += fmt::format(
       "set logscale xy\n"

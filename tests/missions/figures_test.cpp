@@ -67,16 +67,21 @@ TEST(Figures, WaveSpeedWithMeasuredPoints) {
   {
     std::ofstream out(csv);
     // The columns of a DEM summary (dem/experiments): a pulse row has no wave speed.
+    // A compression whose front speed came out 0 is left out, and counted.
     out << "# a DEM summary\nid,kind,stable_pressure_pa,wave_speed_m_s,peak_speed_m_s\n"
-           "a,compression,10,60,\nb,compression,1000,150,\nc,pulse,,,200\n";
+           "a,compression,10,60,\nb,compression,1000,150,\nc,pulse,,,200\n"
+           "d,compression,100,0,\n";
   }
-  const MeasuredWaveSpeed measured = read_wave_speed_csv(csv);
-  EXPECT_EQ(measured.pressure_pa.size(), 2u);
+  const MeasuredPoints measured = read_wave_speed_csv(csv);
+  EXPECT_EQ(measured.x, (std::vector<double>{10.0, 1000.0}));
+  EXPECT_EQ(measured.y, (std::vector<double>{60.0, 150.0}));
+  EXPECT_EQ(measured.left_out, 1u);
   const std::vector<std::string> files = plot_wave_speed(testing::paper_calibration(), &measured,
                                                          output_base("wave"), {FigureFormat::kSvg});
   expect_svg(files.at(0));
   const std::string svg = testing::read_text(files[0]);
-  for (const char* label : {"c fitted", "c = 1/2", "c = 1/3", "measured"}) {
+  for (const char* label :
+       {"c fitted", "c = 1/2", "c = 1/3", "measured (1 with a value &lt;= 0 not drawn)"}) {
     EXPECT_THAT(svg, HasSubstr(label));
   }
 }

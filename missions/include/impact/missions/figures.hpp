@@ -42,32 +42,32 @@ std::vector<std::string> plot_escape_curves(const std::vector<CaseCurve>& curves
                                             double grain_radius_m, const std::string& output_base,
                                             const std::vector<FigureFormat>& formats);
 
-struct MeasuredWaveSpeed {
-  std::vector<double> pressure_pa;
-  std::vector<double> wave_speed_m_s;
-};
-// Reads a CSV whose header names stable_pressure_pa (a DEM summary of
-// dem/experiments) or pressure_pa, and wave_speed_m_s; '#' lines and rows
-// missing either value (pulse runs) are skipped.
-MeasuredWaveSpeed read_wave_speed_csv(const std::string& path);
-
-std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration,
-                                         const MeasuredWaveSpeed* measured,
-                                         const std::string& output_base,
-                                         const std::vector<FigureFormat>& formats);
-
-// Positive (x, y) pairs from a CSV's columns named x_column and y_column
-// (header row; '#' lines skipped; rows with either cell empty skipped, as a
-// DEM summary leaves a compression's U_p empty). With filter_column, only the
-// rows whose value there equals filter_value (relative 1e-6) are kept, and
-// there may be none. A kept row whose x or y is zero or negative cannot be
-// drawn on log axes and is left out, counted in left_out (the DEM fits leave
-// such runs out too: dem/experiments calibration_writer.hpp). InputError: a
-// cell that is not a number; without filter_column, no point to return.
+// Measured (x, y) points read from a CSV (read_wave_speed_csv,
+// read_csv_points). Only positive pairs are kept: a row whose x or y is zero
+// or negative cannot be drawn on log axes and is left out, counted in
+// left_out (the DEM fits leave such runs out too: dem/experiments
+// calibration_writer.hpp). A cell that is not a number is an InputError.
 struct MeasuredPoints {
   std::vector<double> x, y;
   std::size_t left_out = 0;
 };
+
+// Pressure [Pa] as x and wave speed [m/s] as y, from a CSV whose header names
+// stable_pressure_pa (a DEM summary of dem/experiments) or pressure_pa, and
+// wave_speed_m_s; '#' lines and rows missing either value (pulse runs) are
+// skipped. InputError if no point is left.
+MeasuredPoints read_wave_speed_csv(const std::string& path);
+
+std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration,
+                                         const MeasuredPoints* measured,
+                                         const std::string& output_base,
+                                         const std::vector<FigureFormat>& formats);
+
+// The points of a CSV's columns named x_column and y_column (header row;
+// '#' lines skipped; rows with either cell empty skipped, as a DEM summary
+// leaves a compression's U_p empty). With filter_column, only the rows whose
+// value there equals filter_value (relative 1e-6) are kept, and there may be
+// none; without it, InputError if no point is left.
 MeasuredPoints read_csv_points(const std::string& path, const std::string& x_column,
                                const std::string& y_column, const std::string& filter_column = "",
                                double filter_value = 0.0);
