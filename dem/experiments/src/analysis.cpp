@@ -71,7 +71,9 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
     out.wave_speed = -fit.slope;
     out.wave_speed_sd = fit.slope_sd;
   }
-  double sum = 0.0, sum2 = 0.0;
+  // (sigma_xx + sigma_zz) / 2
+  const auto horizontal = [](const Tensor& sigma) { return 0.5 * (sigma(0, 0) + sigma(2, 2)); };
+  double sum = 0.0, sum2 = 0.0, horizontal_sum = 0.0;
   for (std::size_t c = 0; c < counted.size(); ++c) {
     const Sample& sample = run.samples[counted[c]];
     for (std::size_t k = 0; k < top; ++k) {
@@ -81,6 +83,7 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
       const double pyy = sample.stress[k](1, 1);
       sum += pyy;
       sum2 += pyy * pyy;
+      horizontal_sum += horizontal(sample.stress[k]) - horizontal(run.samples.front().stress[k]);
       ++out.stable_cells;
     }
   }
@@ -89,8 +92,9 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
     out.stable_pressure = sum / n;
     out.stable_pressure_sd =
         std::sqrt(std::max(0.0, sum2 / n - out.stable_pressure * out.stable_pressure));
+    out.induced_horizontal_stress = horizontal_sum / n;
   } else {
-    out.stable_pressure = out.stable_pressure_sd = kNaN;
+    out.stable_pressure = out.stable_pressure_sd = out.induced_horizontal_stress = kNaN;
   }
   out.induced_pressure = out.stable_pressure - run.parameters.confining_pressure;
   return out;

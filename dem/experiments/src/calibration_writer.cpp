@@ -48,7 +48,7 @@ std::string fit_citation(const std::string& law, const FitResult& fit, const std
 
 StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOptions& options) {
   StudyFits fits;
-  std::vector<double> ps, vw, vc, pi;
+  std::vector<double> ps, vw, vc, pi, vc_hydrostatic, pi_hydrostatic;
   std::vector<double> e_all, m_all, u_all, e_at, m_at, u_at, transmitted, distance;
   for (const RunSummary& row : rows) {
     if (row.kind == "compression") {
@@ -60,6 +60,11 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
       if (std::isfinite(row.induced_pressure) && row.induced_pressure > 0.0) {
         vc.push_back(row.piston_speed);
         pi.push_back(row.induced_pressure);
+      }
+      const double hydrostatic = (row.induced_pressure + 2.0 * row.induced_horizontal_stress) / 3.0;
+      if (std::isfinite(hydrostatic) && hydrostatic > 0.0) {
+        vc_hydrostatic.push_back(row.piston_speed);
+        pi_hydrostatic.push_back(hydrostatic);
       }
     } else if (row.kind == "pulse" && row.peak_arrived && std::isfinite(row.peak_speed)) {
       e_all.push_back(row.impactor_energy_per_area);
@@ -93,6 +98,9 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
   fits.wave_speed_half = fit_wave_speed(ps, vw, 0.5);
   fits.wave_speed_third = fit_wave_speed(ps, vw, 1.0 / 3.0);
   fits.induced_pressure = fit_power_law(vc, pi);
+  if (pi_hydrostatic.size() >= 2) {
+    fits.induced_hydrostatic_pressure = fit_power_law(vc_hydrostatic, pi_hydrostatic);
+  }
   const bool at_pressure = u_at.size() >= 2;
   fits.peak_law_pulses = at_pressure ? u_at.size() : u_all.size();
   // U_p is a distance over an arrival time read at the sampling interval, so

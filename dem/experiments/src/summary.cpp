@@ -12,7 +12,7 @@ namespace impact::dem::experiments {
 namespace {
 
 using Number = double RunSummary::*;
-constexpr std::array<std::pair<const char*, Number>, 19> kNumbers{{
+constexpr std::array<std::pair<const char*, Number>, 20> kNumbers{{
     {"confining_pressure_pa", &RunSummary::confining_pressure},
     {"piston_speed_m_s", &RunSummary::piston_speed},
     {"piston_thickness_m", &RunSummary::piston_thickness},
@@ -26,6 +26,7 @@ constexpr std::array<std::pair<const char*, Number>, 19> kNumbers{{
     {"stable_pressure_pa", &RunSummary::stable_pressure},
     {"stable_pressure_sd_pa", &RunSummary::stable_pressure_sd},
     {"induced_pressure_pa", &RunSummary::induced_pressure},
+    {"induced_horizontal_stress_pa", &RunSummary::induced_horizontal_stress},
     {"travel_distance_m", &RunSummary::travel_distance},
     {"peak_speed_m_s", &RunSummary::peak_speed},
     {"impactor_energy_per_area_j_m2", &RunSummary::impactor_energy_per_area},
@@ -60,6 +61,7 @@ RunSummary summarise_run(const RunRecord& run, const std::string& file,
     row.stable_pressure = c.stable_pressure;
     row.stable_pressure_sd = c.stable_pressure_sd;
     row.induced_pressure = c.induced_pressure;
+    row.induced_horizontal_stress = c.induced_horizontal_stress;
   } else {
     const PulseResult r = analyze_pulse(run);
     row.peak_arrived = r.arrived;

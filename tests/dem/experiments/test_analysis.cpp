@@ -56,7 +56,9 @@ TEST(FrontCriterion, ProfilesWithKnownFronts) {
 // A front with a linear velocity ramp 0.1 m wide moving down at 50 m/s from
 // the piston, P_yy = P_c + P_i = 10 + 1000 Pa behind it and P_c ahead:
 // linear interpolation inside the ramp finds the front exactly, so v_w is
-// 50 m/s to rounding and P_s = 1010 Pa, P_i = 1000 Pa.
+// 50 m/s to rounding and P_s = 1010 Pa, P_i = 1000 Pa. The horizontal
+// stresses rise from 4 Pa by 400 (xx) and 500 (zz) behind it: dH = 450 Pa,
+// which takes both components and the state at the first sample.
 TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
   const double v_c = 0.1, v_w = 50.0;
   RunRecord run =
@@ -65,7 +67,10 @@ TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
         for (std::size_t k = 0; k < g.count; ++k) {
           const double u = std::clamp((g.centre(k) - front) / 0.1 + 0.5, 0.0, 1.0);
           s.mean_vertical_velocity[k] = -v_c * u;
-          s.stress[k](1, 1) = g.centre(k) > front ? 1010.0 : 10.0;
+          const bool behind = g.centre(k) > front;
+          s.stress[k](1, 1) = behind ? 1010.0 : 10.0;
+          s.stress[k](0, 0) = behind ? 404.0 : 4.0;
+          s.stress[k](2, 2) = behind ? 504.0 : 4.0;
         }
       });
   run.parameters.piston_speed = v_c;
@@ -75,6 +80,7 @@ TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
   EXPECT_NEAR(r.wave_speed, v_w, 1e-6);
   EXPECT_NEAR(r.stable_pressure, 1010.0, 1e-9);
   EXPECT_NEAR(r.induced_pressure, 1000.0, 1e-9);
+  EXPECT_NEAR(r.induced_horizontal_stress, 450.0, 1e-9);
   EXPECT_GT(r.stable_cells, 0u);
   // Counted fronts lie below the centre of slice 8 and above slice 0's.
   for (const double y : r.front_height) {
@@ -114,6 +120,7 @@ TEST(CompressionAnalysis, NoFrontGivesNaN) {
   const CompressionResult r = analyze_compression(run);
   EXPECT_TRUE(std::isnan(r.wave_speed));
   EXPECT_TRUE(std::isnan(r.stable_pressure));
+  EXPECT_TRUE(std::isnan(r.induced_horizontal_stress));
 }
 
 // A Gaussian kinetic-energy peak (sigma 5 cm) leaving the top slice's centre

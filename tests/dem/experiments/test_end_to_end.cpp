@@ -116,6 +116,12 @@ void check_pipeline(const std::string* dir_) {
     EXPECT_GT(r.wave_speed, 0.0) << r.id;
     EXPECT_LT(r.wave_speed_sd, 0.2 * r.wave_speed) << r.id;
     EXPECT_GT(r.stable_pressure, r.confining_pressure) << r.id;
+    // A column compressed from the top with its sides held (periodic) takes
+    // a horizontal stress that is a fraction of the vertical one (for
+    // granular matter K = dH / P_i ~ 1 - sin(friction angle), Jaky 1944:
+    // between 0 and 1).
+    EXPECT_GT(r.induced_horizontal_stress, 0.0) << r.id;
+    EXPECT_LT(r.induced_horizontal_stress, r.induced_pressure) << r.id;
   }
   EXPECT_GT(rows[1].wave_speed, rows[0].wave_speed);  // higher P_c, faster front
   EXPECT_GT(rows[2].wave_speed, rows[0].wave_speed);  // higher v_c, higher P_s, faster
@@ -137,12 +143,18 @@ void check_pipeline(const std::string* dir_) {
   const std::vector<RunSummary> back = read_summary_csv(csv);
   ASSERT_EQ(back.size(), rows.size());
   EXPECT_NEAR(back[0].wave_speed, rows[0].wave_speed, 1e-8 * rows[0].wave_speed);
+  EXPECT_NEAR(back[0].induced_horizontal_stress, rows[0].induced_horizontal_stress,
+              1e-8 * rows[0].induced_horizontal_stress);
 
   CalibrationOptions options;
   options.id = "e2e";
   options.source = csv;
   options.peak_law_pressure = kLow;
   const StudyFits fits = fit_study(back, options);
+  // The hydrostatic reading of P_i is fitted too, over the three
+  // compressions (each with dH known and positive).
+  EXPECT_EQ(fits.induced_hydrostatic_pressure.points, 3u);
+  EXPECT_GT(fits.induced_hydrostatic_pressure.values.at(0), 0.0);
   const std::string toml = *dir_ + "/calibration.toml";
   scaling::write_calibration(toml, to_calibration(fits, options));
   const scaling::Calibration loaded = scaling::load_calibration(toml);
