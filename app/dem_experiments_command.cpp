@@ -218,9 +218,14 @@ void run_calibrate(CalibrateOptions options) {
   print_fit("v_w = sqrt(a + b P_s^c), c = 1/2", fits.wave_speed_half);
   print_fit("v_w = sqrt(a + b P_s^c), c = 1/3", fits.wave_speed_third);
   print_fit("P_i = k v_c^m", fits.induced_pressure);
-  if (fits.induced_hydrostatic_pressure.points > 0) {
-    print_fit("(P_i + 2 dH) / 3 = k v_c^m, the hydrostatic reading (not in the calibration)",
-              fits.induced_hydrostatic_pressure);
+  // The hydrostatic readings of P_i (analysis.hpp), not in the calibration.
+  if (fits.hydrostatic_rise.points > 0) {
+    print_fit("hydrostatic reading, not in the calibration: (P_i + 2 dH) / 3 = k v_c^m",
+              fits.hydrostatic_rise);
+  }
+  if (fits.hydrostatic_less_confining.points > 0) {
+    print_fit("hydrostatic reading, not in the calibration: (P_s + 2 H_s) / 3 - P_c = k v_c^m",
+              fits.hydrostatic_less_confining);
   }
   print_fit("U_p = k E*^alpha", fits.peak_energy);
   print_fit("U_p = k M*^beta", fits.peak_momentum);

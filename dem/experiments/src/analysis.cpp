@@ -73,7 +73,7 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
   }
   // (sigma_xx + sigma_zz) / 2
   const auto horizontal = [](const Tensor& sigma) { return 0.5 * (sigma(0, 0) + sigma(2, 2)); };
-  double sum = 0.0, sum2 = 0.0, horizontal_sum = 0.0;
+  double sum = 0.0, sum2 = 0.0, horizontal_sum = 0.0, horizontal_rise_sum = 0.0;
   for (std::size_t c = 0; c < counted.size(); ++c) {
     const Sample& sample = run.samples[counted[c]];
     for (std::size_t k = 0; k < top; ++k) {
@@ -83,7 +83,9 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
       const double pyy = sample.stress[k](1, 1);
       sum += pyy;
       sum2 += pyy * pyy;
-      horizontal_sum += horizontal(sample.stress[k]) - horizontal(run.samples.front().stress[k]);
+      const double h = horizontal(sample.stress[k]);
+      horizontal_sum += h;
+      horizontal_rise_sum += h - horizontal(run.samples.front().stress[k]);
       ++out.stable_cells;
     }
   }
@@ -92,9 +94,11 @@ CompressionResult analyze_compression(const RunRecord& run, const FrontOptions& 
     out.stable_pressure = sum / n;
     out.stable_pressure_sd =
         std::sqrt(std::max(0.0, sum2 / n - out.stable_pressure * out.stable_pressure));
-    out.induced_horizontal_stress = horizontal_sum / n;
+    out.stable_horizontal_stress = horizontal_sum / n;
+    out.induced_horizontal_stress = horizontal_rise_sum / n;
   } else {
-    out.stable_pressure = out.stable_pressure_sd = out.induced_horizontal_stress = kNaN;
+    out.stable_pressure = out.stable_pressure_sd = kNaN;
+    out.stable_horizontal_stress = out.induced_horizontal_stress = kNaN;
   }
   out.induced_pressure = out.stable_pressure - run.parameters.confining_pressure;
   return out;

@@ -48,7 +48,16 @@ std::string fit_citation(const std::string& law, const FitResult& fit, const std
 
 StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOptions& options) {
   StudyFits fits;
-  std::vector<double> ps, vw, vc, pi, vc_hydrostatic, pi_hydrostatic;
+  std::vector<double> ps, vw, vc, pi;
+  // (v_c, value) of the hydrostatic readings of P_i: the rise of trace / 3,
+  // and trace / 3 less P_c
+  std::vector<double> rise_vc, rise, less_vc, less;
+  const auto add_if_positive = [](std::vector<double>& xs, std::vector<double>& ys, double x,
+                                  double y) {
+    if (!(std::isfinite(y) && y > 0.0)) return;
+    xs.push_back(x);
+    ys.push_back(y);
+  };
   std::vector<double> e_all, m_all, u_all, e_at, m_at, u_at, transmitted, distance;
   for (const RunSummary& row : rows) {
     if (row.kind == "compression") {
@@ -61,11 +70,11 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
         vc.push_back(row.piston_speed);
         pi.push_back(row.induced_pressure);
       }
-      const double hydrostatic = (row.induced_pressure + 2.0 * row.induced_horizontal_stress) / 3.0;
-      if (std::isfinite(hydrostatic) && hydrostatic > 0.0) {
-        vc_hydrostatic.push_back(row.piston_speed);
-        pi_hydrostatic.push_back(hydrostatic);
-      }
+      add_if_positive(rise_vc, rise, row.piston_speed,
+                      (row.induced_pressure + 2.0 * row.induced_horizontal_stress) / 3.0);
+      add_if_positive(less_vc, less, row.piston_speed,
+                      (row.stable_pressure + 2.0 * row.stable_horizontal_stress) / 3.0 -
+                          row.confining_pressure);
     } else if (row.kind == "pulse" && row.peak_arrived && std::isfinite(row.peak_speed)) {
       e_all.push_back(row.impactor_energy_per_area);
       m_all.push_back(row.impactor_momentum_per_area);
@@ -98,9 +107,8 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
   fits.wave_speed_half = fit_wave_speed(ps, vw, 0.5);
   fits.wave_speed_third = fit_wave_speed(ps, vw, 1.0 / 3.0);
   fits.induced_pressure = fit_power_law(vc, pi);
-  if (pi_hydrostatic.size() >= 2) {
-    fits.induced_hydrostatic_pressure = fit_power_law(vc_hydrostatic, pi_hydrostatic);
-  }
+  if (rise.size() >= 2) fits.hydrostatic_rise = fit_power_law(rise_vc, rise);
+  if (less.size() >= 2) fits.hydrostatic_less_confining = fit_power_law(less_vc, less);
   const bool at_pressure = u_at.size() >= 2;
   fits.peak_law_pulses = at_pressure ? u_at.size() : u_all.size();
   // U_p is a distance over an arrival time read at the sampling interval, so

@@ -12,7 +12,7 @@ namespace impact::dem::experiments {
 namespace {
 
 using Number = double RunSummary::*;
-constexpr std::array<std::pair<const char*, Number>, 20> kNumbers{{
+constexpr std::array<std::pair<const char*, Number>, 21> kNumbers{{
     {"confining_pressure_pa", &RunSummary::confining_pressure},
     {"piston_speed_m_s", &RunSummary::piston_speed},
     {"piston_thickness_m", &RunSummary::piston_thickness},
@@ -26,6 +26,7 @@ constexpr std::array<std::pair<const char*, Number>, 20> kNumbers{{
     {"stable_pressure_pa", &RunSummary::stable_pressure},
     {"stable_pressure_sd_pa", &RunSummary::stable_pressure_sd},
     {"induced_pressure_pa", &RunSummary::induced_pressure},
+    {"stable_horizontal_stress_pa", &RunSummary::stable_horizontal_stress},
     {"induced_horizontal_stress_pa", &RunSummary::induced_horizontal_stress},
     {"travel_distance_m", &RunSummary::travel_distance},
     {"peak_speed_m_s", &RunSummary::peak_speed},
@@ -61,6 +62,7 @@ RunSummary summarise_run(const RunRecord& run, const std::string& file,
     row.stable_pressure = c.stable_pressure;
     row.stable_pressure_sd = c.stable_pressure_sd;
     row.induced_pressure = c.induced_pressure;
+    row.stable_horizontal_stress = c.stable_horizontal_stress;
     row.induced_horizontal_stress = c.induced_horizontal_stress;
   } else {
     const PulseResult r = analyze_pulse(run);

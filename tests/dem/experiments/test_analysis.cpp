@@ -57,8 +57,9 @@ TEST(FrontCriterion, ProfilesWithKnownFronts) {
 // the piston, P_yy = P_c + P_i = 10 + 1000 Pa behind it and P_c ahead:
 // linear interpolation inside the ramp finds the front exactly, so v_w is
 // 50 m/s to rounding and P_s = 1010 Pa, P_i = 1000 Pa. The horizontal
-// stresses rise from 4 Pa by 400 (xx) and 500 (zz) behind it: dH = 450 Pa,
-// which takes both components and the state at the first sample.
+// stresses rise from 4 Pa by 400 (xx) and 500 (zz) behind it: H_s = 454 Pa
+// and dH = 450 Pa, which take both components and (dH) the state at the
+// first sample.
 TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
   const double v_c = 0.1, v_w = 50.0;
   RunRecord run =
@@ -80,6 +81,7 @@ TEST(CompressionAnalysis, RecoversFrontSpeedAndStablePressure) {
   EXPECT_NEAR(r.wave_speed, v_w, 1e-6);
   EXPECT_NEAR(r.stable_pressure, 1010.0, 1e-9);
   EXPECT_NEAR(r.induced_pressure, 1000.0, 1e-9);
+  EXPECT_NEAR(r.stable_horizontal_stress, 454.0, 1e-9);
   EXPECT_NEAR(r.induced_horizontal_stress, 450.0, 1e-9);
   EXPECT_GT(r.stable_cells, 0u);
   // Counted fronts lie below the centre of slice 8 and above slice 0's.
@@ -120,6 +122,7 @@ TEST(CompressionAnalysis, NoFrontGivesNaN) {
   const CompressionResult r = analyze_compression(run);
   EXPECT_TRUE(std::isnan(r.wave_speed));
   EXPECT_TRUE(std::isnan(r.stable_pressure));
+  EXPECT_TRUE(std::isnan(r.stable_horizontal_stress));
   EXPECT_TRUE(std::isnan(r.induced_horizontal_stress));
 }
 

@@ -143,6 +143,8 @@ void check_pipeline(const std::string* dir_) {
   const std::vector<RunSummary> back = read_summary_csv(csv);
   ASSERT_EQ(back.size(), rows.size());
   EXPECT_NEAR(back[0].wave_speed, rows[0].wave_speed, 1e-8 * rows[0].wave_speed);
+  EXPECT_NEAR(back[0].stable_horizontal_stress, rows[0].stable_horizontal_stress,
+              1e-8 * rows[0].stable_horizontal_stress);
   EXPECT_NEAR(back[0].induced_horizontal_stress, rows[0].induced_horizontal_stress,
               1e-8 * rows[0].induced_horizontal_stress);
 
@@ -151,10 +153,9 @@ void check_pipeline(const std::string* dir_) {
   options.source = csv;
   options.peak_law_pressure = kLow;
   const StudyFits fits = fit_study(back, options);
-  // The hydrostatic reading of P_i is fitted too, over the three
-  // compressions (each with dH known and positive).
-  EXPECT_EQ(fits.induced_hydrostatic_pressure.points, 3u);
-  EXPECT_GT(fits.induced_hydrostatic_pressure.values.at(0), 0.0);
+  // The rise of trace / 3 is fitted too, over the three compressions
+  // (positive for each, as 0 < dH above).
+  EXPECT_EQ(fits.hydrostatic_rise.points, 3u);
   const std::string toml = *dir_ + "/calibration.toml";
   scaling::write_calibration(toml, to_calibration(fits, options));
   const scaling::Calibration loaded = scaling::load_calibration(toml);

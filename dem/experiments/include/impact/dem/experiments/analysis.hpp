@@ -28,12 +28,13 @@
 // (the stress has risen and stopped changing there), the top slice (whose
 // volume the piston changes) excluded; its uncertainty is their standard
 // deviation. P_i = P_s - P_c with P_c the nominal confining pressure.
-// The paper's P_i could also be read as a hydrostatic pressure (trace / 3):
-// for that reading, dH is the horizontal stress (sigma_xx + sigma_zz) / 2
-// the front induces, the mean over the same cells of each cell's value less
-// its slice's value at the first sample (before the piston moves); the
-// induced hydrostatic pressure is then (P_i + 2 dH) / 3
-// (docs/dem-reproduction.md, "Induced pressure").
+// The paper's P_i could also be read as a hydrostatic pressure (trace / 3),
+// in two ways (docs/dem-reproduction.md, "Induced pressure"). For them, H_s
+// is the mean horizontal stress (sigma_xx + sigma_zz) / 2 over the same
+// cells as P_s, and dH the mean over those cells of each cell's value less
+// its slice's value at the first sample (before the piston moves): the rise
+// of trace / 3 behind the front is (P_i + 2 dH) / 3, and trace / 3 behind
+// the front less the confining pressure is (P_s + 2 H_s) / 3 - P_c.
 //
 // Pulses ("Transmission of a Pulse"): "we will be measuring the time that it
 // takes for the peak of the wave to travel between the centre of the 36th
@@ -89,6 +90,7 @@ struct CompressionResult {
   double stable_pressure = 0.0;  // P_s [Pa], NaN without cells
   double stable_pressure_sd = 0.0;
   double induced_pressure = 0.0;           // P_i = P_s - P_c [Pa]
+  double stable_horizontal_stress = 0.0;   // H_s [Pa], NaN without cells
   double induced_horizontal_stress = 0.0;  // dH [Pa], NaN without cells
   std::size_t stable_cells = 0;
 };

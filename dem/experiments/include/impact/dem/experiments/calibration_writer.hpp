@@ -6,9 +6,10 @@
 //     c = 1/3 (Table 1);
 //   induced_pressure: P_i = k v_c^m over compressions with P_i > 0
 //     (Fig. vcvsPi); and, not written to the calibration, the same law for
-//     the hydrostatic reading of P_i, (P_i + 2 dH) / 3 (analysis.hpp), over
-//     the compressions where that is known and positive (none in a summary
-//     without dH);
+//     the two hydrostatic readings of P_i (analysis.hpp), the rise of
+//     trace / 3, (P_i + 2 dH) / 3, and trace / 3 less P_c,
+//     (P_s + 2 H_s) / 3 - P_c, each over the compressions where it is known
+//     and positive (none in a summary without H_s and dH);
 //   peak_speed_energy / peak_speed_momentum: U_p = k E*^alpha and
 //     U_p = k M*^beta over the pulses whose peak arrived at the confining
 //     pressure `peak_law_pressure` (the paper's impactor series is at 10 Pa);
@@ -43,7 +44,8 @@ struct CalibrationOptions {
 struct StudyFits {
   FitResult wave_speed_free, wave_speed_half, wave_speed_third;
   FitResult induced_pressure, peak_energy, peak_momentum;
-  FitResult induced_hydrostatic_pressure;  // points == 0: not fitted
+  // points == 0: not fitted
+  FitResult hydrostatic_rise, hydrostatic_less_confining;
   double transmission = 0.0, transmission_sd = 0.0;
   double decay_length = 0.0, decay_length_sd = 0.0;
   std::size_t compressions = 0, pulses = 0, peak_law_pulses = 0, induced_points = 0;

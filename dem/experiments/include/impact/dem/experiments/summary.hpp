@@ -6,9 +6,10 @@
 // start_bottom_pressure_pa, start_piston_pressure_pa (the pressures
 // measured at the wave's start: the check of the confining pressure),
 // wave_speed_m_s, wave_speed_sd_m_s, front_samples, stable_pressure_pa,
-// stable_pressure_sd_pa, induced_pressure_pa, induced_horizontal_stress_pa
-// (dH of analysis.hpp; absent from summaries written before it, read as
-// NaN), peak_arrived, travel_distance_m,
+// stable_pressure_sd_pa, induced_pressure_pa, stable_horizontal_stress_pa,
+// induced_horizontal_stress_pa (H_s and dH of analysis.hpp; absent from
+// summaries written before them, read as NaN), peak_arrived,
+// travel_distance_m,
 // peak_speed_m_s, impactor_energy_per_area_j_m2,
 // impactor_momentum_per_area_kg_m_s, loss_vs_grains, loss_vs_impactor,
 // file. Compressions leave the pulse columns empty and vice versa. Lines
@@ -31,7 +32,7 @@ struct RunSummary {
   // compressions
   double wave_speed = NAN, wave_speed_sd = NAN, front_samples = 0.0;
   double stable_pressure = NAN, stable_pressure_sd = NAN, induced_pressure = NAN;
-  double induced_horizontal_stress = NAN;
+  double stable_horizontal_stress = NAN, induced_horizontal_stress = NAN;
   // pulses
   bool peak_arrived = false;
   double travel_distance = NAN, peak_speed = NAN;
