@@ -119,9 +119,10 @@ void run_plot_laws(const LawsPlotOptions& options) {
     f.measured = std::move(points);
     return f;
   };
-  // The pulses of the U_p laws as fit_study takes them (dem/experiments
-  // calibration_writer.hpp): those at --peak-law-pressure or, when fewer
-  // than two are, every pulse; `which` says which it was.
+  // The pulses of the U_p laws, by the rule of fit_study (dem/experiments
+  // calibration_writer.hpp), which this mirrors (the app is built without
+  // dem/ too): those at --peak-law-pressure or, when fewer than two are,
+  // every pulse; `which` says which it was.
   const auto peak_points = [&](const char* x_column, std::string& which) {
     missions::MeasuredPoints at =
         missions::read_csv_points(options.data, x_column, "peak_speed_m_s", "confining_pressure_pa",

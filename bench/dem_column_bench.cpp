@@ -87,17 +87,20 @@ void BM_ColumnPulse(benchmark::State& state) {
 }
 
 // The bed at rest on 1 thread and on state.range(0) threads, in turns
-// (iteration time: the second's).
+// (iteration time, which MinTime counts: the second copy's alone).
 void BM_ColumnSpeedup(benchmark::State& state) {
   impact::dem::Simulation one = bed(1), team = bed(static_cast<int>(state.range(0)));
   one.run(20);  // warm the caches and the OpenMP team
   team.run(20);
   double one_seconds = 0.0, team_seconds = 0.0;
+  bool one_first = true;  // alternated, so that neither copy always follows the other
   for (auto _ : state) {
-    one_seconds += timed_run(one);
+    if (one_first) one_seconds += timed_run(one);
     const double elapsed = timed_run(team);
+    if (!one_first) one_seconds += timed_run(one);
     state.SetIterationTime(elapsed);
     team_seconds += elapsed;
+    one_first = !one_first;
   }
   state.counters["ns_per_particle_step_1"] = ns_per_particle_step(state, one, one_seconds);
   state.counters["ns_per_particle_step"] = ns_per_particle_step(state, team, team_seconds);

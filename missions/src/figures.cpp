@@ -320,6 +320,9 @@ std::vector<std::string> plot_wave_speed(const scaling::Calibration& calibration
   if (laws.empty() && measured == nullptr) {
     throw InputError(calibration.file_path + ": the calibration has no [[wave_speed]] fit to plot");
   }
+  if (measured != nullptr && measured->x.empty()) {
+    throw InputError("no measured points to draw in the wave-speed figure");
+  }
   double p_min = 0.1, p_max = 5e4;  // the paper's confining pressures
   if (measured != nullptr) {
     const auto [low, high] = std::minmax_element(measured->x.begin(), measured->x.end());

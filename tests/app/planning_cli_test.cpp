@@ -117,11 +117,12 @@ TEST(PlanningCli, PlotCurvesWritesSvgAndPng) {
   EXPECT_TRUE(std::filesystem::exists(base + ".png"));
 }
 
-// plot laws draws the runs the fit takes (dem/experiments
-// calibration_writer.hpp): with fewer than two pulses at --peak-law-pressure
-// every pulse, said in the title; a compression whose P_i came out <= 0 is
-// not drawn (log axes) and is counted in the legend, not an error.
-TEST(PlanningCli, PlotLawsDrawsTheRunsTheFitTakes) {
+// plot laws follows the fit's rule for the pulses (dem/experiments
+// calibration_writer.hpp): with fewer than two at --peak-law-pressure it
+// takes every pulse, and its title says which it took (checked here by the
+// title); a compression whose P_i came out <= 0 is not drawn (log axes) and
+// is counted in the legend, not an error.
+TEST(PlanningCli, PlotLawsSaysWhichPulsesItDrawsAndCountsRowsLeftOut) {
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("planning_cli_laws_" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);

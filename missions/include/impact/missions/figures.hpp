@@ -45,8 +45,9 @@ std::vector<std::string> plot_escape_curves(const std::vector<CaseCurve>& curves
 // Measured (x, y) points read from a CSV (read_wave_speed_csv,
 // read_csv_points). Only positive pairs are kept: a row whose x or y is zero
 // or negative cannot be drawn on log axes and is left out, counted in
-// left_out (the DEM fits leave such runs out too: dem/experiments
-// calibration_writer.hpp). A cell that is not a number is an InputError.
+// left_out (the v_w and P_i fits of the DEM study leave such compressions
+// out too: dem/experiments calibration_writer.hpp). A cell that is not a
+// number is an InputError.
 struct MeasuredPoints {
   std::vector<double> x, y;
   std::size_t left_out = 0;
