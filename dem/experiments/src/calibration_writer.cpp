@@ -52,6 +52,7 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
   // (v_c, value) of the hydrostatic readings of P_i: the rise of trace / 3,
   // and trace / 3 less P_c
   std::vector<double> rise_vc, rise, less_vc, less;
+  // (x, y) kept where y is a positive number (the power laws need y > 0)
   const auto add_if_positive = [](std::vector<double>& xs, std::vector<double>& ys, double x,
                                   double y) {
     if (!(std::isfinite(y) && y > 0.0)) return;
@@ -66,10 +67,7 @@ StudyFits fit_study(const std::vector<RunSummary>& rows, const CalibrationOption
         ps.push_back(row.stable_pressure);
         vw.push_back(row.wave_speed);
       }
-      if (std::isfinite(row.induced_pressure) && row.induced_pressure > 0.0) {
-        vc.push_back(row.piston_speed);
-        pi.push_back(row.induced_pressure);
-      }
+      add_if_positive(vc, pi, row.piston_speed, row.induced_pressure);
       add_if_positive(rise_vc, rise, row.piston_speed,
                       (row.induced_pressure + 2.0 * row.induced_horizontal_stress) / 3.0);
       add_if_positive(less_vc, less, row.piston_speed,
