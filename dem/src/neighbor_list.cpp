@@ -17,6 +17,7 @@ void PairArrays::resize(std::size_t n) {
   kn.resize(n);
   damping_base.resize(n);
   spring.resize(3 * n);
+  spring_next.resize(3 * n);
   result.resize(n);
   touching.resize(n);
 }
@@ -144,6 +145,7 @@ void NeighborList::build(const std::vector<Vec3>& reference, const std::vector<d
                      "): pair indices are 32-bit");
   }
   pairs_.spring.assign(3 * m, 0.0);
+  pairs_.spring_next.assign(3 * m, 0.0);
   pairs_.result.assign(m, PairResult{});
   pairs_.touching.assign(m, 0);
   std::size_t q = 0;

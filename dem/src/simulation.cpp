@@ -215,6 +215,7 @@ void Simulation::update_sphere_constants() {
   piston_force_.resize(n, Vec3::Zero());
   bottom_overlap_.resize(n, 0.0);
   piston_overlap_.resize(n, 0.0);
+  for (std::vector<double>& push : piston_push_) push.resize(n, 0.0);
   near_wall_.resize(n, 0);
 }
 
@@ -231,9 +232,11 @@ void Simulation::update_weights() {
 void Simulation::use_threads(int threads) {
   threads_ = resolve_threads(threads);
   work_.resize(threads_);
-  barrier_.resize(threads_);
-  reads_done_.resize(threads_);
+  for (TeamBarrier* barrier : {&pair_done_, &boundary_done_, &step_done_, &barrier_}) {
+    barrier->resize(threads_);
+  }
   moved_.resize(static_cast<std::size_t>(threads_));
+  undo_.resize(static_cast<std::size_t>(threads_));
 }
 
 // ---------------------------------------------------------------------------
@@ -450,21 +453,97 @@ void Simulation::update_force_ranges() {
   range_torque_.assign(offset, 0.0);
 }
 
+// The springs' buffers for a pair loop: with `current` < 0, the springs in
+// place (and the other buffer, kept zero where not touching); else (advance
+// on several threads) buffer `current` read and the other written.
+Simulation::SpringBuffers Simulation::spring_buffers(int current) {
+  PairArrays& pairs = list_.pairs();
+  double* buffer[2] = {pairs.spring.data(), pairs.spring_next.data()};
+  if (current < 0) return {buffer[0], buffer[0], buffer[1]};
+  return {buffer[current], buffer[1 - current], buffer[1 - current]};
+}
+
+// The pair loop in `mode` on the springs of buffer `current` (the contact
+// model's template chosen here).
+void Simulation::pair_loop(double spring_dt, PairMode mode, int current) {
+  const double scale = model_.damping_scale();
+  const bool tsuji = model_.tsuji();
+  const SpringBuffers springs = spring_buffers(current);
+  switch (mode) {
+    case PairMode::kPlain:
+      tsuji ? pair_forces<true, PairMode::kPlain>(spring_dt, scale, springs)
+            : pair_forces<false, PairMode::kPlain>(spring_dt, scale, springs);
+      break;
+    case PairMode::kRecord:
+      tsuji ? pair_forces<true, PairMode::kRecord>(spring_dt, scale, springs)
+            : pair_forces<false, PairMode::kRecord>(spring_dt, scale, springs);
+      break;
+    case PairMode::kSpeculative:
+      tsuji ? pair_forces<true, PairMode::kSpeculative>(spring_dt, scale, springs)
+            : pair_forces<false, PairMode::kSpeculative>(spring_dt, scale, springs);
+      break;
+  }
+}
+
 // The near list's pairs, run by every thread of the team (see in_parallel),
-// ending with the thread's arrival at barrier_ (no wait: sphere_forces waits
-// for the threads before it, the only ones whose sums it needs). The Verlet
-// list's blocks are split into kForceRanges fixed ranges, each with its own
-// sums (left zero by the previous sphere_forces), so that no two threads add
-// into one sum and each sum is taken in ascending pair order whatever thread
-// runs the range. The ranges are shared among the threads by WorkSharing
-// (work_sharing.hpp): each thread a contiguous run of them, sized from the
-// threads' measured speeds.
-template <bool kTsuji, bool kRecord>
-void Simulation::pair_forces(double spring_dt, double damping_scale) {
-  work_.for_each(kForceRanges, [&](std::size_t r) {
-    pair_range_forces<kTsuji, kRecord>(r, spring_dt, damping_scale);
-  });
-  barrier_.arrive();
+// ending with the thread's arrival at pair_done_ (no wait: sphere_forces
+// waits for the threads before it, the only ones whose sums it needs). The
+// Verlet list's blocks are split into kForceRanges fixed ranges, each with
+// its own sums (left zero by the previous sphere_forces), so that no two
+// threads add into one sum and each sum is taken in ascending pair order
+// whatever thread runs the range. The ranges are shared among the threads
+// by WorkSharing (work_sharing.hpp): each thread a contiguous run of them,
+// sized from the threads' measured speeds; a thread whose run has moved
+// first waits for every other's per-sphere pass (step_done_), since its
+// new ranges read spheres another thread moved. kSpeculative logs the
+// contacts it opens or closes (advance).
+template <bool kTsuji, Simulation::PairMode kMode>
+void Simulation::pair_forces(double spring_dt, double damping_scale, const SpringBuffers& springs) {
+  SpringUndo* log = nullptr;
+  ThreadUndo& undo = undo_[static_cast<std::size_t>(omp_get_thread_num())];
+  if constexpr (kMode == PairMode::kSpeculative) {
+    // (allocates only when the near list has outgrown every earlier one)
+    if (undo.log.size() < list_.near().size()) undo.log.resize(list_.near().size());
+    log = undo.log.data();
+  }
+  std::size_t logged = 0;
+  work_.for_each(
+      kForceRanges,
+      [&](std::size_t r) {
+        pair_range_forces<kTsuji, kMode>(r, spring_dt, damping_scale, springs, log, logged);
+      },
+      [&] { step_done_.wait_for_others(); });
+  undo.used = logged;
+  pair_done_.arrive();
+}
+
+// Undoes the calling thread's last pair loop, a speculative one on buffer
+// `current` (advance): the contacts it opened or closed from the undo log,
+// and its ranges' sums zeroed. What it wrote in the other buffer stays,
+// except where a contact it closed is open again (zero, as for every pair
+// not touching). (The pair results of contacts it found opened stay zeroed;
+// the loop that replaces it zeroes them again, and nothing reads them in
+// between.)
+void Simulation::undo_speculation(int current) {
+  PairArrays& pairs = list_.pairs();
+  const SpringBuffers springs = spring_buffers(current);
+  double* in = springs.in;
+  ThreadUndo& undo = undo_[static_cast<std::size_t>(omp_get_thread_num())];
+  for (std::size_t k = 0; k < undo.used; ++k) {
+    const SpringUndo& entry = undo.log[k];
+    const auto p = static_cast<std::size_t>(entry.pair);
+    std::copy(entry.spring, entry.spring + 3, in + 3 * p);
+    if (!entry.touching) std::fill_n(springs.out + 3 * p, 3, 0.0);
+    pairs.touching[p] = entry.touching;
+  }
+  undo.used = 0;
+  const WorkSharing::Segment own = work_.repeat_segment(kForceRanges);
+  for (std::size_t r = own.front; r < own.back; ++r) {
+    const ForceRange& range = ranges_[r];
+    const std::size_t m = 3 * (range.end_sphere - range.first_sphere);
+    std::fill_n(range_force_.begin() + range.offset, m, 0.0);
+    std::fill_n(range_torque_.begin() + range.offset, m, 0.0);
+  }
 }
 
 // Pair range r of pair_forces, in blocks of kBlock pairs: distances and the
@@ -474,8 +553,12 @@ void Simulation::pair_forces(double spring_dt, double damping_scale) {
 // range's window. The array pointers are hoisted into restrict-qualified
 // locals (not captured by a lambda, which costs them their restrict) so
 // that each pass is one straight inline loop.
-template <bool kTsuji, bool kRecord>
-void Simulation::pair_range_forces(std::size_t r, double spring_dt, double damping_scale) {
+template <bool kTsuji, Simulation::PairMode kMode>
+void Simulation::pair_range_forces(std::size_t r, double spring_dt, double damping_scale,
+                                   const SpringBuffers& buffers, SpringUndo* log,
+                                   std::size_t& logged) {
+  constexpr bool kRecord = kMode == PairMode::kRecord;
+  constexpr bool kLog = kMode == PairMode::kSpeculative;
   PairArrays& pairs = list_.pairs();
   const Spheres& s = system_.spheres;
   const std::size_t n_pairs = pairs.size();
@@ -485,7 +568,10 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
   const double* __restrict shift_z = pairs.shift_z.data();
   const double* __restrict kn = pairs.kn.data();
   const double* __restrict damping_base = pairs.damping_base.data();
-  double* __restrict springs = pairs.spring.data();
+  // (in and out are the same array on one thread: not restrict)
+  double* spring_in = buffers.in;
+  double* spring_out = buffers.out;
+  double* spring_other = buffers.other;
   PairResult* __restrict results = pairs.result.data();
   std::uint8_t* __restrict touching = pairs.touching.data();
   const double* __restrict x = s.position.data()->data();
@@ -525,11 +611,16 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
       const double sum_r = radius[i] + radius[j];
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 >= sum_r * sum_r) {
-        if (touching[p]) {  // the contact just opened: forget it
+        if (touching[p]) {  // the contact just opened: forget it, in both buffers
+          double* spring = spring_in + 3 * p;
+          if constexpr (kLog) {
+            log[logged++] =
+                SpringUndo{{spring[0], spring[1], spring[2]}, static_cast<std::int32_t>(p), 1};
+          }
           touching[p] = 0;
           results[p] = PairResult{};
-          double* spring = springs + 3 * p;
-          spring[0] = spring[1] = spring[2] = 0.0;
+          std::fill_n(spring, 3, 0.0);
+          std::fill_n(spring_other + 3 * p, 3, 0.0);
         }
         continue;
       }
@@ -558,9 +649,13 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
       b.wjz[k] = w[3 * j + 2];
       b.kn[k] = kn[p];
       b.damping[k] = damping_scale * damping_base[p];
-      b.sx[k] = springs[3 * p];
-      b.sy[k] = springs[3 * p + 1];
-      b.sz[k] = springs[3 * p + 2];
+      b.sx[k] = spring_in[3 * p];
+      b.sy[k] = spring_in[3 * p + 1];
+      b.sz[k] = spring_in[3 * p + 2];
+      if constexpr (kLog) {  // a new contact (its spring is zero)
+        if (!touching[p])
+          log[logged++] = SpringUndo{{0.0, 0.0, 0.0}, static_cast<std::int32_t>(p), 0};
+      }
     }
     if (kTsuji) {
       pair_block_forces_tsuji(b, m, kt_ratio, mu, spring_dt);
@@ -569,9 +664,9 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
     }
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t p = which[k];
-      springs[3 * p] = b.sx[k];
-      springs[3 * p + 1] = b.sy[k];
-      springs[3 * p + 2] = b.sz[k];
+      spring_out[3 * p] = b.sx[k];
+      spring_out[3 * p + 1] = b.sy[k];
+      spring_out[3 * p + 2] = b.sz[k];
       touching[p] = 1;
       if (kRecord) {
         PairResult& out = results[p];
@@ -730,9 +825,11 @@ void body_forces_and_kick(std::size_t n, double* __restrict force, const double*
 // a sphere would add zero), its wall contacts, body forces, and the second
 // kick. With `next`, the block then goes on into the next step's first half
 // kick and drift (first_half_step) while its data is in cache: the same
-// operations in the same order as in a pass of their own.
+// operations in the same order as in a pass of their own; their largest
+// displacements are taken into *next. With `piston_push`, the y components
+// of the piston contacts' forces are also written there.
 void Simulation::sphere_forces(double spring_dt, double damping_scale, const Piston& piston,
-                               bool kick, Displacement* next) {
+                               bool kick, Displacement* next, double* piston_push) {
   Spheres& s = system_.spheres;
   const std::uint8_t* __restrict near_wall = near_wall_.data();
   double* v = s.velocity.data()->data();
@@ -742,7 +839,6 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, const Pis
   const bool tsuji = model_.tsuji();
   const double drag = params_.drag;
   const double half_dt = 0.5 * params_.time_step;
-  // (read by every thread in the serial start of the step: force_loops)
   if (next) *next = Displacement{};
   const auto block = [&](std::size_t r, std::size_t begin, std::size_t end) {
     const std::size_t k = 3 * begin, m = 3 * (end - begin);
@@ -764,17 +860,33 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, const Pis
       } else {
         wall_forces<false>(i, spring_dt, damping_scale, piston, s.force[i], s.torque[i]);
       }
+      if (piston_push && (near_wall[i] & 2)) piston_push[i] = piston_force_[i].y();
     }
     body_forces_and_kick(m, force + k, torque + k, weight_.data() + k, drag, v + k, w + k,
                          inv_mass_.data() + k, inv_inertia_.data() + k, half_dt, kick);
     if (next) first_half_step(begin, end, *next);
   };
-  // First the spheres that no earlier thread's pair ranges reach, then,
-  // once those threads' pair loops are done, the others.
+  // The spheres that no earlier thread's pair ranges reach, until those
+  // threads' pair loops are done; then the others (`reached`), which those
+  // threads' next pair loops wait for (boundary_done_); then the rest.
   const std::size_t reached = spheres_reached_by_earlier_threads();
-  for_each_sphere_block(block, reached, system_.spheres.size());
-  barrier_.wait_for_earlier();
-  for_each_sphere_block(block, 0, reached);
+  const WorkSharing::Segment own = work_.repeat_segment(kForceRanges);
+  bool boundary_done = false;
+  const auto polled = [&](std::size_t r, std::size_t begin, std::size_t end) {
+    if (!boundary_done && pair_done_.earlier_arrived()) {
+      // (inside the repeat below, so timed with it)
+      for (std::size_t q = own.front; q < own.back; ++q) range_sphere_blocks(q, block, 0, reached);
+      boundary_done_.arrive();
+      boundary_done = true;
+    }
+    block(r, begin, end);
+  };
+  for_each_sphere_block(polled, reached, system_.spheres.size());
+  if (!boundary_done) {
+    pair_done_.wait_for_earlier();
+    for_each_sphere_block(block, 0, reached);
+    boundary_done_.arrive();
+  }
 }
 
 // The end of the windows of the pair ranges of the threads before the
@@ -806,47 +918,48 @@ void Simulation::first_half_step(std::size_t begin, std::size_t end, Displacemen
 // only), with the ranges shared among the threads as in the last pair loop.
 template <class Block>
 void Simulation::for_each_sphere_block(Block&& block, std::size_t from, std::size_t to) {
-  work_.repeat(kForceRanges, [&](std::size_t r) {
-    const ForceRange& range = ranges_[r];
-    const std::size_t end = std::min(range.own_end, to);
-    for (std::size_t begin = std::max(range.own_begin, from); begin < end; begin += kSphereBlock) {
-      block(r, begin, std::min(end, begin + kSphereBlock));
-    }
-  });
+  work_.repeat(kForceRanges, [&](std::size_t r) { range_sphere_blocks(r, block, from, to); });
 }
 
-// The piston's force (its contacts summed in piston_contact_force's order)
+// block(r, begin, end) over the blocks of pair range r's spheres in [from, to).
+template <class Block>
+void Simulation::range_sphere_blocks(std::size_t r, Block& block, std::size_t from,
+                                     std::size_t to) {
+  const ForceRange& range = ranges_[r];
+  const std::size_t end = std::min(range.own_end, to);
+  for (std::size_t begin = std::max(range.own_begin, from); begin < end; begin += kSphereBlock) {
+    block(r, begin, std::min(end, begin + kSphereBlock));
+  }
+}
+
+// The piston's force (its contacts summed in piston_contact_force's order,
+// from piston_force_ or, if given, from the y components in piston_push)
 // and, if `kick` and it is free, its second half kick.
-void Simulation::piston_forces_and_kick(Piston& piston, bool kick) const {
+void Simulation::piston_forces_and_kick(Piston& piston, bool kick,
+                                        const double* piston_push) const {
   if (piston.mode == PistonMode::kAbsent) {
     piston.force = 0.0;
     return;
   }
+  double contact = 0.0;
+  if (piston_push) {
+    for (const std::int32_t i : piston_candidates_) contact -= piston_push[i];
+  } else {
+    contact = piston_contact_force().y();
+  }
   const double mass = piston.mass(system_.box);
-  piston.force = piston.applied_force + mass * params_.gravity.y() + piston_contact_force().y();
+  piston.force = piston.applied_force + mass * params_.gravity.y() + contact;
   if (kick && piston.mode == PistonMode::kFree) {
     piston.velocity += 0.5 * params_.time_step * piston.force / mass;
   }
 }
 
-// The force loops, run by every thread of the team (see in_parallel); with
-// `next`, fused with the next step's first half (sphere_forces). Ends
-// without a barrier. A thread enters it done reading what the serial start
-// of the step reads (advance) and the per-sphere pass overwrites (the
-// threads' displacements, the piston's contact forces); it starts the
-// per-sphere pass once every thread is (reads_done_).
-void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick, bool record,
-                             Displacement* next) {
-  reads_done_.arrive();
-  const double scale = model_.damping_scale();
-  if (model_.tsuji()) {
-    record ? pair_forces<true, true>(spring_dt, scale) : pair_forces<true, false>(spring_dt, scale);
-  } else {
-    record ? pair_forces<false, true>(spring_dt, scale)
-           : pair_forces<false, false>(spring_dt, scale);
-  }
-  reads_done_.wait_for_others();
-  sphere_forces(spring_dt, scale, piston, kick, next);
+// The force loops outside the step loop (evaluate_forces), run by every
+// thread of the team (see in_parallel), with the pair results written.
+// Ends without a barrier.
+void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick) {
+  pair_loop(spring_dt, PairMode::kRecord, -1);
+  sphere_forces(spring_dt, model_.damping_scale(), piston, kick, nullptr, nullptr);
 }
 
 // Runs `body` (whose WorkSharing loops, barriers and single directives bind
@@ -859,8 +972,9 @@ void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick, 
 template <class Body>
 void Simulation::in_parallel(Body&& body) {
   if (threads_ > 1 || omp_in_parallel()) {
-    barrier_.reset();
-    reads_done_.reset();
+    for (TeamBarrier* barrier : {&pair_done_, &boundary_done_, &step_done_, &barrier_}) {
+      barrier->reset();
+    }
 #pragma omp parallel num_threads(threads_)
     body();
   } else {
@@ -869,8 +983,8 @@ void Simulation::in_parallel(Body&& body) {
 }
 
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
-  in_parallel([&] { force_loops(spring_dt, system_.piston, kick, true, nullptr); });
-  piston_forces_and_kick(system_.piston, kick);
+  in_parallel([&] { force_loops(spring_dt, system_.piston, kick); });
+  piston_forces_and_kick(system_.piston, kick, nullptr);
 }
 
 // ---------------------------------------------------------------------------
@@ -906,19 +1020,38 @@ void Simulation::notify_observers() {
   }
 }
 
-// `count` steps in one parallel region (see in_parallel). Each thread runs:
-// the first step's first half kick and drift, then per step: the serial start
-// of the step (the end of the one before: the piston's force and second half
-// kick; then its first half and drift, the threads' largest displacements
-// combined and the list checks), the pair loop, and the per-sphere pass fused
-// with the next step's first half. Every thread runs the serial start on its
-// own copy of the state it changes (StepState) from the same data in the same
-// order, so that all copies stay equal and the step needs one barrier, after
-// the per-sphere pass; after the pair loop a thread waits only for the
-// threads before it (sphere_forces). Only a list update, when due, is made by
-// one thread, between two more barriers. The pair results (the only readers
-// of which are the diagnostics, the observers and the checkpoint) are written
-// on the last step only.
+// `count` steps in one parallel region (see in_parallel). Each thread runs
+// the first step's first half kick and drift of its spheres, then per step:
+// the serial start of the step (the end of the one before: the piston's
+// force and second half kick; then its first half and drift, the threads'
+// largest displacements combined and the list checks), the pair loop, and
+// the per-sphere pass fused with the next step's first half. Every thread
+// runs the serial start on its own copy of the state it changes (StepState)
+// from the same data in the same order, so that all copies stay equal; only
+// a list update, when due, is made by one thread, between two barriers. The
+// pair results (the only readers of which are the diagnostics, the
+// observers and the checkpoint) are written on the last step only.
+//
+// The threads never all meet in a step without a list update. A thread
+// waits for another only where it needs that one's results:
+//   - its pair loop, for the later threads' spheres that its pair ranges
+//     reach to have moved (boundary_done_, sent early in their per-sphere
+//     passes), or for every other thread's per-sphere pass if its ranges
+//     have moved (pair_forces);
+//   - its per-sphere pass, for the earlier threads' pair loops, before the
+//     spheres whose sums they hold (sphere_forces);
+//   - its serial start, for every other thread's per-sphere pass of the step
+//     before (step_done_), whose displacements and piston forces it reads.
+//     Those are kept in two slots (moved_, piston_push_), one read while the
+//     next is written, so that no thread waits for the others to have read.
+// So that a thread need not wait for the others' last spheres to move before
+// its pair loop, it runs the loop speculatively (may_speculate) before the
+// list check that decides which list the loop must use, with an undo log of
+// what it changes; when the check then finds a list update due, every
+// thread undoes its loop (undo_speculation), the update is made, and the
+// loop runs again. The check is the same on every thread and the loop that
+// counts always runs on the list a serial run would use, so trajectories
+// are bitwise the same for any number of threads.
 void Simulation::advance(std::int64_t count) {
   if (count <= 0) return;
   if (forces_stale_) {
@@ -927,43 +1060,89 @@ void Simulation::advance(std::int64_t count) {
     evaluate_forces(0.0, false);
     forces_stale_ = false;
   }
+  StepState final_state{system_.piston, near_steps_, near_moved2_};
+  int last_buffer = -1;
   in_parallel([&] {
-    StepState state{system_.piston, near_steps_, near_moved2_};
-    // This thread's largest displacements, in its own cache line.
-    Displacement& mine = moved_[static_cast<std::size_t>(omp_get_thread_num())].moved;
-    mine = Displacement{};
-    for_each_sphere_block(
-        [&](std::size_t, std::size_t begin, std::size_t end) { first_half_step(begin, end, mine); },
-        0, system_.spheres.size());
+    StepState state = final_state;
+    ThreadDisplacement& mine = moved_[static_cast<std::size_t>(omp_get_thread_num())];
+    Displacement moved;
+    for_each_sphere_block([&](std::size_t, std::size_t begin,
+                              std::size_t end) { first_half_step(begin, end, moved); },
+                          0, system_.spheres.size());
+    mine.moved[0] = moved;
+    boundary_done_.arrive();
+    step_done_.arrive();
+    const double dt = params_.time_step;
+    // The springs' buffer (spring_buffers): on several threads, the pair loop
+    // reads one and writes the other, so that a speculative loop can be
+    // undone.
+    int current = omp_get_num_threads() > 1 ? 0 : -1;
     for (std::int64_t k = 0; k < count; ++k) {
-      barrier_.wait();  // every sphere has moved
-      if (k > 0) piston_forces_and_kick(state.piston, true);
-      const ListUpdate update = start_step(state, combined_displacement());
+      const bool last = k + 1 == count;
+      const int slot = static_cast<int>(k % 2);  // this step's; 1 - slot: the next one's
+      const bool speculate = may_speculate(state, last);
+      if (speculate) {
+        // (the first step: as the previous run left the threads' ranges)
+        k == 0 ? step_done_.wait_for_others() : boundary_done_.wait_for_later();
+        pair_loop(dt, PairMode::kSpeculative, current);
+      }
+      step_done_.wait_for_others();  // every sphere has moved
+      if (k > 0) piston_forces_and_kick(state.piston, true, piston_push_[slot].data());
+      const ListUpdate update = start_step(state, combined_displacement(slot));
       if (update != ListUpdate::kNone) {
+        if (speculate) {
+          undo_speculation(current);
+          if (omp_get_thread_num() == 0) ++undone_pair_loops_;
+        }
         barrier_.wait();  // every thread has read what the update changes
 #pragma omp single
         {
           commit(state);
+          if (current == 1) list_.pairs().spring.swap(list_.pairs().spring_next);
           update == ListUpdate::kRebuild ? rebuild() : update_near();
         }
+        if (current == 1) current = 0;
         state.near_steps = near_steps_;
         state.near_moved2 = near_moved2_;
       }
-      const bool last = k + 1 == count;
-      force_loops(params_.time_step, state.piston, true, last, last ? nullptr : &mine);
+      if (!speculate || update != ListUpdate::kNone) {
+        pair_loop(dt, last ? PairMode::kRecord : PairMode::kPlain, current);
+      }
+      if (current >= 0) current = 1 - current;
+      sphere_forces(dt, model_.damping_scale(), state.piston, true, last ? nullptr : &moved,
+                    piston_push_[1 - slot].data());
+      if (!last) mine.moved[1 - slot] = moved;
+      step_done_.arrive();
     }
     // (every thread's copy is the same)
-    if (omp_get_thread_num() == 0) commit(state);
+    if (omp_get_thread_num() == 0) {
+      final_state = state;
+      last_buffer = current;
+    }
   });
+  // (after the region: a thread may be starting its last pair loop when
+  // another has finished)
+  commit(final_state);
+  if (last_buffer == 1) list_.pairs().spring.swap(list_.pairs().spring_next);
   for (std::int64_t k = 1; k < count; ++k) advance_clock();
   finish_step();
 }
 
-// The largest of the team's threads' displacements (exact in any order).
-Simulation::Displacement Simulation::combined_displacement() const {
+// Whether a step's pair loop may run before its list check (advance): in a
+// team of more than one thread, where the check can find no update due
+// (then the speculative loop is the one that counts), except where the
+// near list's period makes one certain, and on the last step, whose loop
+// writes the pair results.
+bool Simulation::may_speculate(const StepState& state, bool last) const {
+  return omp_get_num_threads() > 1 && !last && state.near_steps + 1 < kNearPeriod;
+}
+
+// The largest of the team's threads' displacements in `slot` (exact in any
+// order).
+Simulation::Displacement Simulation::combined_displacement(int slot) const {
   Displacement moved;
   for (int t = 0; t < omp_get_num_threads(); ++t) {
-    const Displacement& theirs = moved_[static_cast<std::size_t>(t)].moved;
+    const Displacement& theirs = moved_[static_cast<std::size_t>(t)].moved[slot];
     moved.verlet2 = std::max(moved.verlet2, theirs.verlet2);
     moved.near2 = std::max(moved.near2, theirs.near2);
   }
@@ -1009,7 +1188,7 @@ void Simulation::commit(const StepState& state) {
 // The serial end of a step, after its force loops: the piston's force and
 // second half kick, the clock.
 void Simulation::finish_step() {
-  piston_forces_and_kick(system_.piston, true);
+  piston_forces_and_kick(system_.piston, true, nullptr);
   advance_clock();
 }
 

@@ -58,6 +58,9 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalTrajectories) {
   one.run(2000);
   two.run(2000);
   EXPECT_GT(one.neighbor_list().builds(), 5);
+  // (the rebuilds found due after a speculative pair loop: its undo is
+  // covered)
+  EXPECT_GT(two.undone_pair_loops(), 0);
   EXPECT_GT(one.contacts().size(), 20u);
   expect_same_state(one, two);
 }
@@ -84,7 +87,13 @@ TEST(Determinism, BenchBedGivesBitwiseIdenticalTrajectoriesForAnyThreadCount) {
   for (const auto& [threads, later] :
        {std::pair{2, 2}, std::pair{3, 3}, std::pair{4, 4}, std::pair{2, 1}}) {
     SCOPED_TRACE(::testing::Message() << threads << " then " << later << " threads");
-    expect_same_state(one, pulse(threads, later));
+    const Simulation many = pulse(threads, later);
+    expect_same_state(one, many);
+    // (the pulse makes a list update due after a speculative pair loop, in
+    // the second half: its undo is covered)
+    if (later > 1) {
+      EXPECT_GT(many.undone_pair_loops(), 0);
+    }
   }
 }
 

@@ -120,5 +120,55 @@ TEST(TeamBarrier, OneWayWaitsWaitForTheRightThreads) {
   EXPECT_EQ(stale, 0);
 }
 
+// wait_for_later waits for the threads after the caller only, and
+// earlier_arrived reports, without waiting, whether those before it have
+// arrived (the engine's pair loop and per-sphere pass use them).
+TEST(TeamBarrier, LaterWaitsAndTheTestOfEarlierArrivals) {
+  constexpr int kTeam = 3;
+  TeamBarrier barrier(kTeam);
+  std::vector<long> value(kTeam, -1);
+  std::atomic<bool> middle_through{false}, last_tested{false};
+  bool first_held_back = false, last_saw_early = false, last_saw_all = false;
+  int stale = 0, team = 0;
+#pragma omp parallel num_threads(kTeam)
+  {
+    const int t = omp_get_thread_num();
+    if (t == 0) team = omp_get_num_threads();
+    // The first thread late, until the middle one is through its
+    // wait_for_later (which must not wait for it) and the last one has
+    // tested earlier_arrived (which must say false).
+    if (t == 0) {
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (!(middle_through && last_tested) && std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::yield();
+      }
+      first_held_back = middle_through && last_tested;
+    }
+    value[static_cast<std::size_t>(t)] = 30 + t;
+    barrier.arrive();
+    if (t == kTeam - 1) {
+      last_saw_early = barrier.earlier_arrived();
+      last_tested = true;
+    }
+    barrier.wait_for_later();
+    if (t == 1) middle_through = true;
+    for (int u = t + 1; u < kTeam; ++u) {
+      if (value[static_cast<std::size_t>(u)] != 30 + u) {
+#pragma omp atomic
+        ++stale;
+      }
+    }
+    if (t == kTeam - 1) {
+      while (!barrier.earlier_arrived()) std::this_thread::yield();
+      last_saw_all = value[0] == 30 && value[1] == 31;
+    }
+  }
+  ASSERT_EQ(team, kTeam) << "OpenMP gave fewer threads than asked for";
+  EXPECT_TRUE(first_held_back) << "wait_for_later waited for an earlier thread";
+  EXPECT_FALSE(last_saw_early) << "earlier_arrived said true before the first thread arrived";
+  EXPECT_TRUE(last_saw_all) << "earlier_arrived did not show the earlier threads' writes";
+  EXPECT_EQ(stale, 0);
+}
+
 }  // namespace
 }  // namespace impact::dem

@@ -159,5 +159,47 @@ TEST(WorkSharing, SplitFollowsTheThreadsSpeeds) {
   EXPECT_TRUE(segment_reported);
 }
 
+// for_each calls moved() before the body exactly when the calling thread's
+// segment differs from its last one (the engine then waits for the other
+// threads, whose spheres the new segment may hold): counted against the
+// segments seen, as the split follows a slow thread.
+TEST(WorkSharing, MovedIsCalledWhenTheSegmentChanges) {
+  if (omp_get_max_threads() < 2) GTEST_SKIP() << "needs two OpenMP threads";
+  constexpr std::size_t n = 32;
+  WorkSharing work(2);
+  int moved_calls[2] = {0, 0}, changes[2] = {0, 0}, early[2] = {0, 0};
+#pragma omp parallel num_threads(2)
+  {
+    const int t = omp_get_thread_num();
+    WorkSharing::Segment last{n + 1, n + 1};  // none yet: the first call moves
+    for (int call = 0; call < 160; ++call) {
+      bool moved = false, ran = false;
+      std::size_t first = n, end = 0;
+      work.for_each(
+          n,
+          [&](std::size_t k) {
+            ran = true;
+            first = std::min(first, k);
+            end = std::max(end, k + 1);
+            if (t == 1) std::this_thread::sleep_for(std::chrono::microseconds(100));
+          },
+          [&] {
+            if (ran) ++early[t];  // moved() after the body started
+            moved = true;
+          });
+      const WorkSharing::Segment now = work.repeat_segment(n);
+      if (now.front != last.front || now.back != last.back) ++changes[t];
+      if (moved) ++moved_calls[t];
+      last = now;
+#pragma omp barrier
+    }
+  }
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_GT(changes[t], 1) << "thread " << t << ": the split never moved";
+    EXPECT_EQ(moved_calls[t], changes[t]) << "thread " << t;
+    EXPECT_EQ(early[t], 0) << "thread " << t;
+  }
+}
+
 }  // namespace
 }  // namespace impact::dem

@@ -51,8 +51,12 @@ struct PairArrays {
   std::vector<double> kn;                // k_n of the pair
   std::vector<double> damping_base;      // A / ContactModel::damping_scale()
   std::vector<double> spring;            // tangential elongation (3 per pair)
-  std::vector<PairResult> result;        // last force evaluation
-  std::vector<std::uint8_t> touching;    // 1 when result holds an open contact
+  // A second buffer of the springs, for a step loop that reads one and
+  // writes the other (Simulation::advance on several threads); zero for
+  // every pair not touching, like `spring`.
+  std::vector<double> spring_next;
+  std::vector<PairResult> result;      // last force evaluation
+  std::vector<std::uint8_t> touching;  // 1 when result holds an open contact
 
   std::size_t size() const { return i.size(); }
   // x_i - x_j + shift of pair p at `position`: the separation at the

@@ -23,15 +23,19 @@
 // owns the spheres from its first pair's i on, and a thread runs steps 3 and
 // 4 for the same ranges (work_sharing.hpp: contiguous runs, sized from the
 // threads' measured speeds), so that a sphere's data stays in one core's
-// cache. The threads meet at one barrier per step (team_barrier.hpp), after
-// step 4; each then runs the serial parts (step 5, the piston's part of
+// cache. Each thread runs the serial parts (step 5, the piston's part of
 // step 1, the checks of step 2) itself on its own copy of the state they
-// change, and only a list update, when due, is made by one thread. After
-// step 3 a thread waits only for the threads before it, and only before the
-// spheres their ranges reach (pairs have i < j). Every floating-point sum is
-// taken in an order fixed by the pair list and kForceRanges, never by the
-// threads, so trajectories are bitwise the same for any number of OpenMP
-// threads. The pair loop uses at most kForceRanges threads.
+// change, and only a list update, when due, is made by one thread. Without
+// one the threads never all meet: a thread waits for another only for data
+// it needs (team_barrier.hpp; Simulation::advance), and on several threads
+// it runs step 3 speculatively before the checks of step 2, undoing it in
+// the rare step where they find a list update due; the pair loop reads the
+// springs from one buffer and writes them to another so that it can be
+// undone. Every floating-point sum is taken in an order fixed by the pair
+// list and kForceRanges, never by the threads, and the loop that counts
+// always runs on the list a serial run would use, so trajectories are
+// bitwise the same for any number of OpenMP threads. The pair loop uses at
+// most kForceRanges threads.
 //
 // Bad input (non-positive radius, density, modulus or time step; Poisson
 // ratio outside (-1, 0.5); initial overlaps beyond a tolerance; a time step
@@ -122,6 +126,9 @@ class Simulation {
   double time() const { return system_.time; }
   std::int64_t step_count() const { return system_.step; }
   int threads() const { return threads_; }
+  // Speculative pair loops undone because a list update was due (advance; a
+  // cost, no effect on the trajectory).
+  std::int64_t undone_pair_loops() const { return undone_pair_loops_; }
 
   // Every contact (overlap > 0) of the last force evaluation: sphere pairs in
   // pair order, then bottom-wall and piston contacts in sphere order.
@@ -192,8 +199,9 @@ class Simulation {
   enum class ListUpdate { kNone, kNear, kRebuild };
   // `count` steps; the pair results (PairResult) are written on the last.
   void advance(std::int64_t count);
-  Displacement combined_displacement() const;
+  Displacement combined_displacement(int slot) const;
   ListUpdate start_step(StepState& state, const Displacement& moved) const;
+  bool may_speculate(const StepState& state, bool last) const;
   void commit(const StepState& state);
   void finish_step();
   void advance_clock();
@@ -202,22 +210,45 @@ class Simulation {
   template <class Body>
   void in_parallel(Body&& body);
   void evaluate_forces(double spring_dt, bool kick);
-  void force_loops(double spring_dt, const Piston& piston, bool kick, bool record,
-                   Displacement* next);
-  template <bool kTsuji, bool kRecord>
-  void pair_forces(double spring_dt, double damping_scale);
-  template <bool kTsuji, bool kRecord>
-  void pair_range_forces(std::size_t r, double spring_dt, double damping_scale);
+  void force_loops(double spring_dt, const Piston& piston, bool kick);
+  // What a pair loop writes besides the springs and sums: the pair results
+  // (kRecord), or an undo log of the springs (kSpeculative).
+  enum class PairMode { kPlain, kRecord, kSpeculative };
+  // Where a pair loop reads the springs (in), writes them (out: the same
+  // array on one thread), and the other buffer (see advance).
+  struct SpringBuffers {
+    double* in;
+    double* out;
+    double* other;
+  };
+  SpringBuffers spring_buffers(int current);
+  // An entry of a speculative pair loop's undo log: a pair whose contact
+  // the loop opened or closed, with its contact flag and its spring before.
+  struct SpringUndo {
+    double spring[3];
+    std::int32_t pair;
+    std::uint8_t touching;
+  };
+  void pair_loop(double spring_dt, PairMode mode, int current);
+  template <bool kTsuji, PairMode kMode>
+  void pair_forces(double spring_dt, double damping_scale, const SpringBuffers& springs);
+  // (log: kSpeculative's undo log, of which `logged` entries are used)
+  template <bool kTsuji, PairMode kMode>
+  void pair_range_forces(std::size_t r, double spring_dt, double damping_scale,
+                         const SpringBuffers& springs, SpringUndo* log, std::size_t& logged);
+  void undo_speculation(int current);
   template <bool kTsuji>
   void wall_forces(std::size_t i, double spring_dt, double damping_scale, const Piston& piston,
                    Vec3& force, Vec3& torque);
   void sphere_forces(double spring_dt, double damping_scale, const Piston& piston, bool kick,
-                     Displacement* next);
+                     Displacement* next, double* piston_push);
   void first_half_step(std::size_t begin, std::size_t end, Displacement& moved);
   std::size_t spheres_reached_by_earlier_threads();
   template <class Block>
   void for_each_sphere_block(Block&& block, std::size_t from, std::size_t to);
-  void piston_forces_and_kick(Piston& piston, bool kick) const;
+  template <class Block>
+  void range_sphere_blocks(std::size_t r, Block& block, std::size_t from, std::size_t to);
+  void piston_forces_and_kick(Piston& piston, bool kick, const double* piston_push) const;
   Piston& controlled_piston(double value, const char* what);
 
   System system_;
@@ -228,15 +259,29 @@ class Simulation {
   // the pair ranges among the threads (the per-sphere pass follows the pair
   // loop's split)
   WorkSharing work_;
-  // the ends of the per-sphere pass and of the pair loop (barrier_); the
-  // threads done reading the step's shared state (reads_done_; force_loops)
-  TeamBarrier barrier_, reads_done_;
-  // each thread's largest displacements in a step, one cache line each
+  // The step loop's synchronisation (advance): a thread's pair loop done
+  // (pair_done_); its spheres that earlier threads' pair ranges reach
+  // moved (boundary_done_); its per-sphere pass done (step_done_); and a
+  // barrier for the list updates (barrier_).
+  TeamBarrier pair_done_, boundary_done_, step_done_, barrier_;
+  // each thread's largest displacements at a step, in two slots (for
+  // positions of even and odd steps: one is read while the next is
+  // written), one cache line per thread
   struct alignas(64) ThreadDisplacement {
-    Displacement moved;
+    Displacement moved[2];
   };
   std::vector<ThreadDisplacement> moved_;
+  // The y component of each piston contact's force on its sphere, in two
+  // slots like moved_, for the piston's sum while the next is made.
+  std::vector<double> piston_push_[2];
+  // Each thread's undo log of a speculative pair loop (advance).
+  struct alignas(64) ThreadUndo {
+    std::vector<SpringUndo> log;
+    std::size_t used = 0;
+  };
+  std::vector<ThreadUndo> undo_;
   bool forces_stale_ = true;
+  std::int64_t undone_pair_loops_ = 0;
 
   // Each pair range's window of spheres [first_sphere, end_sphere) (those
   // its pairs touch), where its sums over them (3 per sphere) start in

@@ -18,9 +18,11 @@
 // Besides the barrier (wait), a thread may count an arrival without waiting
 // (arrive) and wait later: for all the others (wait_for_others), so that
 // the wait costs nothing if they arrived long before, or only for the
-// threads before it in the team (wait_for_earlier), for a one-way
-// dependency, as when each thread needs results of the threads before it but
-// none of those after.
+// threads before it in the team (wait_for_earlier) or after it
+// (wait_for_later), for a one-way dependency, as when each thread needs
+// results of the threads before it but none of those after; or test
+// without waiting whether the threads before it have arrived
+// (earlier_arrived), to do other work meanwhile.
 //
 // A waiting thread spins (with the CPU's pause hint) and, after
 // kSpinsBeforeYield turns (kSpinsBeforeYieldOversubscribed in a team larger
@@ -75,7 +77,7 @@ class TeamBarrier {
   // arrive()) as many times as the caller, counting this call; outside a
   // parallel region (a team of one), at once.
   void wait() {
-    if (count_arrival()) wait_for(false);
+    if (count_arrival()) wait_for(Among::kOthers);
   }
 
   // Counts an arrival of the calling thread and returns at once. (In a team
@@ -85,8 +87,22 @@ class TeamBarrier {
   // Return once every other thread of the team (wait_for_others), or every
   // thread before the caller (wait_for_earlier), has arrived as many times
   // as the caller has.
-  void wait_for_others() { wait_for(false); }
-  void wait_for_earlier() { wait_for(true); }
+  void wait_for_others() { wait_for(Among::kOthers); }
+  void wait_for_earlier() { wait_for(Among::kEarlier); }
+  void wait_for_later() { wait_for(Among::kLater); }
+
+  // Whether every thread before the caller has arrived as many times as the
+  // caller has, without waiting (true in a team of one).
+  bool earlier_arrived() const {
+    const int team = omp_get_num_threads();
+    if (team == 1 || team > size_) return true;
+    const int t = omp_get_thread_num();
+    const std::uint64_t count = slots_[t].arrivals.load(std::memory_order_relaxed);
+    for (int u = 0; u < t; ++u) {
+      if (slots_[u].arrivals.load(std::memory_order_acquire) < count) return false;
+    }
+    return true;
+  }
 
  private:
   // About 40 us of spinning on the machine of the README (a pause takes 42
@@ -95,12 +111,15 @@ class TeamBarrier {
   static constexpr unsigned kSpinsBeforeYield = 2048;
   static constexpr unsigned kSpinsBeforeYieldOversubscribed = 64;
 
-  void wait_for(bool earlier_only) {
+  enum class Among { kOthers, kEarlier, kLater };
+  void wait_for(Among among) {
     const int team = omp_get_num_threads();
     if (team == 1 || team > size_) return;
     const int t = omp_get_thread_num();
     const std::uint64_t count = slots_[t].arrivals.load(std::memory_order_relaxed);
-    for (int u = 0; u < (earlier_only ? t : team); ++u) {
+    const int from = among == Among::kLater ? t + 1 : 0;
+    const int to = among == Among::kEarlier ? t : team;
+    for (int u = from; u < to; ++u) {
       if (u != t) wait_until(u, count);
     }
   }

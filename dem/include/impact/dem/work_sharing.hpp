@@ -42,6 +42,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <utility>
 
 namespace impact::dem {
 
@@ -64,16 +65,26 @@ class WorkSharing {
 
   // Runs body(k) once for every k in [0, n) across the calling team; every
   // thread of the team must call it with the same n (or one thread outside
-  // any parallel region), and successive calls on one WorkSharing must be
-  // separated by a barrier. No barrier at the end.
-  template <class Body>
-  void for_each(std::size_t n, Body&& body) {
+  // any parallel region), and no thread may start a call before every
+  // thread has finished the one before (a barrier between them does it, or
+  // waits that order each thread's call after the others' previous ones).
+  // No barrier at the end. If the calling thread's segment differs from the
+  // one it took last (a for_each of another n or team, or a move of the
+  // split), moved() is called first: the thread is about to take items
+  // whose data another thread may have been using.
+  template <class Body, class Moved>
+  void for_each(std::size_t n, Body&& body, Moved&& moved) {
     const int team = omp_get_num_threads(), t = omp_get_thread_num();
     if (run_unshared(n, team, t, body)) return;
     Thread& me = threads_[t];
     ++me.calls;
     if (me.split.n != n || me.split.team != team || (me.calls - 1) % kPeriod == 0) {
+      const Split last = me.split;
       split(n, team, t);
+      if (last.n != n || last.team != team || last.front != me.split.front ||
+          last.back != me.split.back) {
+        moved();
+      }
     }
     run_own(me, body);
     me.items += me.split.back - me.split.front;
@@ -82,6 +93,10 @@ class WorkSharing {
       me.items = 0;
       me.seconds = 0.0;
     }
+  }
+  template <class Body>
+  void for_each(std::size_t n, Body&& body) {
+    for_each(n, std::forward<Body>(body), [] {});
   }
 
   // Runs body(k) once for every k in [0, n) with each thread taking the
