@@ -13,12 +13,23 @@
 // drift by tens of per cent within minutes, and not together: README,
 // "Performance") falls on both alike; its counter speedup is the ratio of
 // their times, the second figure, with ns_per_particle_step_1 and
-// ns_per_particle_step the two costs.
+// ns_per_particle_step the two costs. That ratio also carries the ratio of
+// the speeds of the vCPU the 1-thread copy ran on and of the other, which on
+// a shared VM drift apart by up to 35% for minutes at a time:
+// BM_ColumnEfficiency pins each thread of the team to one CPU, steps a
+// 1-thread copy on each CPU in turn and then the team's copy, and reports
+// efficiency, the team's speed over the CPUs' 1-thread speeds added, and
+// equal_core_speedup, threads x efficiency: the speed-up the team would have
+// on CPUs of one speed.
 #include <benchmark/benchmark.h>
+#include <omp.h>
+#include <sched.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "impact/dem/checkpoint.hpp"
 
@@ -108,6 +119,99 @@ void BM_ColumnSpeedup(benchmark::State& state) {
   state.counters["threads"] = team.threads();
 }
 
+// The CPUs the calling thread may run on.
+cpu_set_t allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) CPU_ZERO(&set);
+  return set;
+}
+
+// Sets the affinity of each thread t of a team of `sets.size()` threads to
+// sets[t]; false if the team is smaller or a thread's could not be set.
+// (GNU libgomp keeps a team's threads, in order, for the next region of the
+// same size, so the affinity holds for the simulations' own regions.)
+bool set_team_affinity(const std::vector<cpu_set_t>& sets) {
+  const int n = static_cast<int>(sets.size());
+  int done = 0;
+#pragma omp parallel num_threads(n) reduction(+ : done)
+  {
+    const cpu_set_t& set = sets[static_cast<std::size_t>(omp_get_thread_num())];
+    done = sched_setaffinity(0, sizeof set, &set) == 0 ? 1 : 0;
+  }
+  return done == n;
+}
+
+// A team of n threads, thread t pinned to the t-th CPU of `allowed`, for
+// the lifetime of this object, which then gives each thread `allowed`
+// again; ok() false if that is not possible.
+class PinnedTeam {
+ public:
+  PinnedTeam(std::size_t n, const cpu_set_t& allowed) : allowed_(n, allowed) {
+    std::vector<cpu_set_t> pinned;
+    for (int c = 0; c < CPU_SETSIZE && pinned.size() < n; ++c) {
+      if (!CPU_ISSET(c, &allowed)) continue;
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(c, &one);
+      pinned.push_back(one);
+    }
+    ok_ = pinned.size() == n && set_team_affinity(pinned);
+  }
+  ~PinnedTeam() { set_team_affinity(allowed_); }
+  PinnedTeam(const PinnedTeam&) = delete;
+  PinnedTeam& operator=(const PinnedTeam&) = delete;
+  bool ok() const { return ok_; }
+
+ private:
+  std::vector<cpu_set_t> allowed_;
+  bool ok_ = false;
+};
+
+// The bed at rest on 1 thread on each of state.range(0) CPUs in turn, then
+// on a team of that many threads pinned one per CPU (iteration time: the
+// team's copy's alone).
+void BM_ColumnEfficiency(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const PinnedTeam pinned(n, allowed_cpus());
+  if (!pinned.ok()) {
+    state.SkipWithError("cannot pin the threads one per CPU (fewer CPUs than threads?)");
+    return;
+  }
+  std::vector<std::unique_ptr<impact::dem::Simulation>> ones;
+  for (std::size_t t = 0; t < n; ++t) {
+    ones.push_back(std::make_unique<impact::dem::Simulation>(bed(1)));
+  }
+  impact::dem::Simulation team = bed(static_cast<int>(n));
+  std::vector<double> one_seconds(n, 0.0);
+  // One copy stepped by the team's thread t alone, on CPU t (a Simulation
+  // of one thread inside a parallel region runs on the calling thread).
+  const auto on_cpu = [&](std::size_t t, auto&& work) {
+#pragma omp parallel num_threads(static_cast <int>(n))
+    if (static_cast<std::size_t>(omp_get_thread_num()) == t) work();
+  };
+  for (std::size_t t = 0; t < n; ++t) on_cpu(t, [&] { ones[t]->run(20); });
+  team.run(20);
+  double team_seconds = 0.0;
+  for (auto _ : state) {
+    for (std::size_t t = 0; t < n; ++t) on_cpu(t, [&] { one_seconds[t] += timed_run(*ones[t]); });
+    const double elapsed = timed_run(team);
+    state.SetIterationTime(elapsed);
+    team_seconds += elapsed;
+  }
+  double one_speeds = 0.0;  // the CPUs' 1-thread speeds added [runs/s]
+  for (std::size_t t = 0; t < n; ++t) {
+    one_speeds += 1.0 / one_seconds[t];
+    state.counters["ns_per_particle_step_cpu" + std::to_string(t)] =
+        ns_per_particle_step(state, *ones[t], one_seconds[t]);
+  }
+  const double efficiency = (1.0 / team_seconds) / one_speeds;
+  state.counters["ns_per_particle_step"] = ns_per_particle_step(state, team, team_seconds);
+  state.counters["efficiency"] = efficiency;
+  state.counters["equal_core_speedup"] = static_cast<double>(n) * efficiency;
+  state.counters["threads"] = team.threads();
+}
+
 BENCHMARK(BM_ColumnStep)
     ->Arg(1)
     ->Arg(2)
@@ -121,6 +225,11 @@ BENCHMARK(BM_ColumnPulse)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_ColumnSpeedup)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
+BENCHMARK(BM_ColumnEfficiency)
+    ->Arg(2)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 
