@@ -193,14 +193,18 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     write_vec3s(neighbors, "reference", sim.reference_);
     write_scalar(neighbors, "stale_forces", static_cast<std::int32_t>(sim.forces_stale_));
 
-    // Open contacts only: the others have no history.
+    // Contacts only (the pairs touching at the last force evaluation, and
+    // any with a result or a spring, which are touching too): the others
+    // have no history. A contact whose overlap rounded to zero has no
+    // result but may have a spring.
     const PairArrays& pairs = sim.list_.pairs();
     std::vector<std::int32_t> ci, cj;
     std::vector<double> spring, force, cross, half;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const PairResult& res = pairs.result[k];
-      const bool open = res.half_overlap != 0.0 || pairs.spring[3 * k] != 0.0 ||
-                        pairs.spring[3 * k + 1] != 0.0 || pairs.spring[3 * k + 2] != 0.0;
+      const bool open = pairs.touching[k] != 0 || res.half_overlap != 0.0 ||
+                        pairs.spring[3 * k] != 0.0 || pairs.spring[3 * k + 1] != 0.0 ||
+                        pairs.spring[3 * k + 2] != 0.0;
       if (!open) continue;
       ci.push_back(pairs.i[k]);
       cj.push_back(pairs.j[k]);
@@ -310,7 +314,10 @@ Simulation load_checkpoint(const std::string& path, int threads) {
         pairs.result[q].cross[d] = cross[3 * k + d];
       }
       pairs.result[q].half_overlap = half[k];
-      pairs.touching[q] = half[k] != 0.0;
+      // (every saved pair is a contact, even one whose overlap rounded to
+      // zero: only a contact keeps a spring, and the step loop on several
+      // threads relies on that)
+      pairs.touching[q] = 1;
     }
 
     const H5::Group walls = file.openGroup("/walls");
