@@ -568,7 +568,7 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
   const double* __restrict shift_z = pairs.shift_z.data();
   const double* __restrict kn = pairs.kn.data();
   const double* __restrict damping_base = pairs.damping_base.data();
-  // (in and out are the same array on one thread: not restrict)
+  // (in and out are the same array when in place: not restrict)
   double* spring_in = buffers.in;
   double* spring_out = buffers.out;
   double* spring_other = buffers.other;

@@ -43,6 +43,10 @@ void expect_same_state(const Simulation& a, const Simulation& b) {
   EXPECT_TRUE(bitwise_equal(a.spheres().velocity, b.spheres().velocity));
   EXPECT_TRUE(bitwise_equal(a.spheres().spin, b.spheres().spin));
   EXPECT_TRUE(bitwise_equal(a.spheres().force, b.spheres().force));
+  // the contact histories too (the same list, so the same pair order)
+  const PairArrays &pa = a.neighbor_list().pairs(), &pb = b.neighbor_list().pairs();
+  EXPECT_EQ(pa.spring, pb.spring);
+  EXPECT_EQ(pa.touching, pb.touching);
   EXPECT_EQ(a.piston().y, b.piston().y);
   EXPECT_EQ(a.piston().force, b.piston().force);
   EXPECT_EQ(a.time(), b.time());

@@ -215,7 +215,8 @@ class Simulation {
   // (kRecord), or an undo log of the springs (kSpeculative).
   enum class PairMode { kPlain, kRecord, kSpeculative };
   // Where a pair loop reads the springs (in), writes them (out: the same
-  // array on one thread), and the other buffer (see advance).
+  // array when the springs are updated in place: on one thread, and in
+  // evaluate_forces), and the other buffer (see advance).
   struct SpringBuffers {
     double* in;
     double* out;

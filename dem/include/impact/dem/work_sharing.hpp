@@ -71,7 +71,9 @@ class WorkSharing {
   // No barrier at the end. If the calling thread's segment differs from the
   // one it took last (a for_each of another n or team, or a move of the
   // split), moved() is called first: the thread is about to take items
-  // whose data another thread may have been using.
+  // whose data another thread may have been using. (A team of another size
+  // than the WorkSharing balances takes a fixed even split and never calls
+  // moved(): callers that change the team must order the loops themselves.)
   template <class Body, class Moved>
   void for_each(std::size_t n, Body&& body, Moved&& moved) {
     const int team = omp_get_num_threads(), t = omp_get_thread_num();
