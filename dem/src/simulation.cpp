@@ -232,7 +232,7 @@ void Simulation::update_weights() {
 void Simulation::use_threads(int threads) {
   threads_ = resolve_threads(threads);
   work_.resize(threads_);
-  for (TeamBarrier* barrier : {&pair_done_, &boundary_done_, &step_done_, &barrier_}) {
+  for (TeamBarrier* barrier : team_barriers()) {
     barrier->resize(threads_);
   }
   moved_.resize(static_cast<std::size_t>(threads_));
@@ -972,7 +972,7 @@ void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick) 
 template <class Body>
 void Simulation::in_parallel(Body&& body) {
   if (threads_ > 1 || omp_in_parallel()) {
-    for (TeamBarrier* barrier : {&pair_done_, &boundary_done_, &step_done_, &barrier_}) {
+    for (TeamBarrier* barrier : team_barriers()) {
       barrier->reset();
     }
 #pragma omp parallel num_threads(threads_)

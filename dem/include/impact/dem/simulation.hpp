@@ -43,6 +43,7 @@
 // min_steps_per_collision steps) throws impact::InputError.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -265,6 +266,9 @@ class Simulation {
   // moved (boundary_done_); its per-sphere pass done (step_done_); and a
   // barrier for the list updates (barrier_).
   TeamBarrier pair_done_, boundary_done_, step_done_, barrier_;
+  std::array<TeamBarrier*, 4> team_barriers() {
+    return {&pair_done_, &boundary_done_, &step_done_, &barrier_};
+  }
   // each thread's largest displacements at a step, in two slots (for
   // positions of even and odd steps: one is read while the next is
   // written), one cache line per thread
