@@ -329,11 +329,58 @@ struct PairBlock {
   double kn[kBlock], damping[kBlock];
   // in and out: the tangential spring
   double sx[kBlock], sy[kBlock], sz[kBlock];
-  // out: force on i, n x f_t, half the overlap
+  // out: force on i, n x f_t, half the overlap, the lever arms a_i, a_j
   double fx[kBlock], fy[kBlock], fz[kBlock], cx[kBlock], cy[kBlock], cz[kBlock], h[kBlock];
-  // out: a_i (n x f_t) and a_j (n x f_t), minus the torques on i and on j
-  double tix[kBlock], tiy[kBlock], tiz[kBlock], tjx[kBlock], tjy[kBlock], tjz[kBlock];
+  double ai[kBlock], aj[kBlock];
 };
+
+// The SIMD passes' clones (see pair_block_body).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define IMPACT_DEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IMPACT_DEM_SIMD_CLONES
+#endif
+
+// Sphere `sphere`'s sums while the pair loop is in a run of pairs with the
+// same i (none before the first pair).
+struct RunningSums {
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t sphere = kNone;
+  SphereSums sums{};
+  void store(SphereSums* all) const {
+    if (sphere != kNone) all[sphere] = sums;
+  }
+};
+
+// Adds a block's pair forces and torques into its range's sums, pair by
+// pair: +f on i, -f on j; the torque -a (n x f_t) on both, a = r - xi/2.
+// Sphere i's sums stay in registers (`run`) while the pairs have the same i
+// (they are sorted by i) instead of being read and written back for every
+// pair. Bitwise the same as adding into the array pair by pair: the
+// additions to i's sums come in the same order, and no pair of the run has
+// i as its j (j > i). The fourth lanes add zero.
+IMPACT_DEM_SIMD_CLONES
+void add_block_sums(const PairBlock& b, std::size_t m, const std::size_t* which_i,
+                    const std::size_t* which_j, std::size_t base, SphereSums* __restrict sums,
+                    RunningSums& run) {
+  RunningSums local = run;  // (a local copy stays in registers)
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = which_i[k] - base, j = which_j[k] - base;
+    const Lanes4 f = {b.fx[k], b.fy[k], b.fz[k], 0.0};
+    const Lanes4 c = {b.cx[k], b.cy[k], b.cz[k], 0.0};
+    if (i != local.sphere) {
+      local.store(sums);
+      local.sums = sums[i];
+      local.sphere = i;
+    }
+    local.sums.force += f;
+    local.sums.torque -= b.ai[k] * c;
+    sums[j].force -= f;
+    sums[j].torque -= b.aj[k] * c;
+  }
+  run = local;
+}
 
 // Pair range r's pairs [first, end) of the Verlet list's n_pairs: the
 // Verlet list's blocks of kBlock pairs shared out evenly in order.
@@ -384,22 +431,11 @@ template <bool kTsuji>
     b.cx[k] = ny * cf.ftz - nz * cf.fty;
     b.cy[k] = nz * cf.ftx - nx * cf.ftz;
     b.cz[k] = nx * cf.fty - ny * cf.ftx;
-    b.tix[k] = ai * b.cx[k];
-    b.tiy[k] = ai * b.cy[k];
-    b.tiz[k] = ai * b.cz[k];
-    b.tjx[k] = aj * b.cx[k];
-    b.tjy[k] = aj * b.cy[k];
-    b.tjz[k] = aj * b.cz[k];
+    b.ai[k] = ai;
+    b.aj[k] = aj;
     b.h[k] = h;
   }
 }
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define IMPACT_DEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define IMPACT_DEM_SIMD_CLONES
-#endif
 
 IMPACT_DEM_SIMD_CLONES
 void pair_block_forces_hertz(PairBlock& b, std::size_t m, double kt_ratio, double mu,
@@ -439,7 +475,7 @@ void Simulation::update_force_ranges() {
     for (std::size_t p = span.first; p < span.end; ++p) {
       range.end_sphere = std::max(range.end_sphere, static_cast<std::size_t>(pairs.j[p]) + 1);
     }
-    offset += 3 * (range.end_sphere - range.first_sphere);
+    offset += range.end_sphere - range.first_sphere;
   }
   ranges_[kForceRanges - 1].own_end = n;
   // The first range whose window reaches each range's own spheres (no later
@@ -449,8 +485,7 @@ void Simulation::update_force_ranges() {
     while (q < r && ranges_[q].end_sphere <= ranges_[r].own_begin) ++q;
     ranges_[r].first_reaching = static_cast<std::size_t>(q);
   }
-  range_force_.assign(offset, 0.0);
-  range_torque_.assign(offset, 0.0);
+  range_sums_.assign(offset, SphereSums{});
 }
 
 // The springs' buffers for a pair loop: with `current` < 0, the springs in
@@ -540,19 +575,19 @@ void Simulation::undo_speculation(int current) {
   const WorkSharing::Segment own = work_.repeat_segment(kForceRanges);
   for (std::size_t r = own.front; r < own.back; ++r) {
     const ForceRange& range = ranges_[r];
-    const std::size_t m = 3 * (range.end_sphere - range.first_sphere);
-    std::fill_n(range_force_.begin() + range.offset, m, 0.0);
-    std::fill_n(range_torque_.begin() + range.offset, m, 0.0);
+    std::fill_n(range_sums_.begin() + range.offset, range.end_sphere - range.first_sphere,
+                SphereSums{});
   }
 }
 
 // Pair range r of pair_forces, in blocks of kBlock pairs: distances and the
 // open/closed test; a gather of the closed ones into a PairBlock; the
-// contact law over the block's lanes; a scatter of the results, which also
-// adds each pair's force and torques to its two spheres' sums in the
-// range's window. The array pointers are hoisted into restrict-qualified
-// locals (not captured by a lambda, which costs them their restrict) so
-// that each pass is one straight inline loop.
+// contact law over the block's lanes; a scatter of the springs (and
+// results); the sums of each pair's force and torques into its two
+// spheres' sums in the range's window (add_block_sums). The array
+// pointers are hoisted into restrict-qualified locals (not captured by a
+// lambda, which costs them their restrict) so that each pass is one
+// straight inline loop.
 template <bool kTsuji, Simulation::PairMode kMode>
 void Simulation::pair_range_forces(std::size_t r, double spring_dt, double damping_scale,
                                    const SpringBuffers& buffers, SpringUndo* log,
@@ -582,10 +617,9 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
   const double mu = params_.contact.friction;
   const std::vector<std::int32_t>& near = list_.near();
   // Zero on entry: sphere_forces clears each sum as it reads it. Sphere
-  // k's sums are at 3 (k - base) of these.
+  // k's sums are at k - base of these.
   const ForceRange& range = ranges_[r];
-  double* __restrict force_sum = range_force_.data() + range.offset;
-  double* __restrict torque_sum = range_torque_.data() + range.offset;
+  SphereSums* sums = range_sums_.data() + range.offset;
   const std::size_t base = range.first_sphere;
   // The range's pairs of the Verlet list, of which those on the near list
   // (the others are certainly open).
@@ -596,6 +630,7 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
   };
   const std::size_t first = near_index(span.first), last = near_index(span.end);
   const std::int32_t* __restrict near_pairs = near.data();
+  RunningSums run;
   for (std::size_t begin = first; begin < last; begin += kBlock) {
     const std::size_t end = std::min(last, begin + kBlock);
     // the closed pairs' indices: pair, sphere i, sphere j
@@ -678,22 +713,10 @@ void Simulation::pair_range_forces(std::size_t r, double spring_dt, double dampi
         out.cross[2] = b.cz[k];
         out.half_overlap = b.h[k];
       }
-      // +f on i, -f on j; torque -a (n x f_t) on both, a = r - xi/2
-      const std::size_t i = which_i[k] - base, j = which_j[k] - base;
-      force_sum[3 * i] += b.fx[k];
-      force_sum[3 * i + 1] += b.fy[k];
-      force_sum[3 * i + 2] += b.fz[k];
-      force_sum[3 * j] -= b.fx[k];
-      force_sum[3 * j + 1] -= b.fy[k];
-      force_sum[3 * j + 2] -= b.fz[k];
-      torque_sum[3 * i] -= b.tix[k];
-      torque_sum[3 * i + 1] -= b.tiy[k];
-      torque_sum[3 * i + 2] -= b.tiz[k];
-      torque_sum[3 * j] -= b.tjx[k];
-      torque_sum[3 * j + 1] -= b.tjy[k];
-      torque_sum[3 * j + 2] -= b.tjz[k];
     }
+    add_block_sums(b, m, which_i, which_j, base, sums, run);
   }
+  run.store(sums);
 }
 
 namespace {
@@ -793,16 +816,20 @@ void max_displacements(std::size_t n, const double* __restrict x,
   near2 = near;
 }
 
-// Adds n components of one range's pair-force and torque sums into force and
-// torque, and clears them for the next pair loop.
+// Adds one range's pair-force and torque sums over n spheres into force and
+// torque (3 per sphere), and clears them for the next pair loop.
 IMPACT_DEM_SIMD_CLONES
 void add_range_sums(std::size_t n, double* __restrict force, double* __restrict torque,
-                    double* __restrict range_force, double* __restrict range_torque) {
+                    SphereSums* __restrict sums) {
+  // (a vector type's lanes may be read through its element type)
+  const double* __restrict lanes = reinterpret_cast<const double*>(sums);
   for (std::size_t k = 0; k < n; ++k) {
-    force[k] += range_force[k];
-    torque[k] += range_torque[k];
-    range_force[k] = range_torque[k] = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      force[3 * k + c] += lanes[8 * k + c];
+      torque[3 * k + c] += lanes[8 * k + 4 + c];
+    }
   }
+  std::fill_n(sums, n, SphereSums{});
 }
 
 // Body forces, gravity m g (`weight`) and the Stokes-like drag -c v, then
@@ -849,9 +876,8 @@ void Simulation::sphere_forces(double spring_dt, double damping_scale, const Pis
       const std::size_t a = std::max(begin, range.first_sphere);
       const std::size_t b = std::min(end, range.end_sphere);
       if (a >= b) continue;
-      const std::size_t at = range.offset + 3 * (a - range.first_sphere);
-      add_range_sums(3 * (b - a), force + 3 * a, torque + 3 * a, range_force_.data() + at,
-                     range_torque_.data() + at);
+      add_range_sums(b - a, force + 3 * a, torque + 3 * a,
+                     range_sums_.data() + range.offset + (a - range.first_sphere));
     }
     for (std::size_t i = begin; i < end; ++i) {
       if (!near_wall[i]) continue;

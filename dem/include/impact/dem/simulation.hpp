@@ -63,6 +63,15 @@ namespace impact::dem {
 // trajectory.
 inline constexpr int kForceRanges = 32;
 
+// One sphere's pair-force and torque sums in a pair range: x, y, z and a
+// fourth lane that stays zero, so that the pair loop adds a pair's three
+// components with one 4-lane operation (GCC/Clang vector extension), and a
+// sphere's sums fill one cache line.
+using Lanes4 = double __attribute__((vector_size(32)));
+struct alignas(64) SphereSums {
+  Lanes4 force, torque;
+};
+
 // The near list (neighbor_list.hpp): remade every kNearPeriod steps with a
 // margin from the spheres' speed, at least kMinNearGapFraction of the skin
 // (Simulation::update_near). They change no result, only the cost.
@@ -289,16 +298,15 @@ class Simulation {
   std::int64_t undone_pair_loops_ = 0;
 
   // Each pair range's window of spheres [first_sphere, end_sphere) (those
-  // its pairs touch), where its sums over them (3 per sphere) start in
-  // range_force_ and range_torque_, and the spheres [own_begin, own_end) it
-  // owns in the per-sphere passes (from its first pair's i on), and the
-  // first range whose window reaches those.
+  // its pairs touch), where its sums over them start in range_sums_, the
+  // spheres [own_begin, own_end) it owns in the per-sphere passes (from its
+  // first pair's i on), and the first range whose window reaches those.
   struct ForceRange {
     std::size_t first_sphere = 0, end_sphere = 0, offset = 0;
     std::size_t own_begin = 0, own_end = 0, first_reaching = 0;
   };
   ForceRange ranges_[kForceRanges];
-  std::vector<double> range_force_, range_torque_;
+  std::vector<SphereSums> range_sums_;
   // per-component (3 per sphere) constants: 1/m, 1/I, the weight m g
   std::vector<double> inv_mass_, inv_inertia_, weight_;
   // per-sphere constants of the wall contacts
