@@ -356,10 +356,12 @@ struct RunningSums {
 // Adds a block's pair forces and torques into its range's sums, pair by
 // pair: +f on i, -f on j; the torque -a (n x f_t) on both, a = r - xi/2.
 // Sphere i's sums stay in registers (`run`) while the pairs have the same i
-// (they are sorted by i) instead of being read and written back for every
-// pair. Bitwise the same as adding into the array pair by pair: the
-// additions to i's sums come in the same order, and no pair of the run has
-// i as its j (j > i). The fourth lanes add zero.
+// (the pairs are sorted by i, so such runs are long) instead of being read
+// and written back for every pair. Bitwise the same as adding into the
+// array pair by pair: the additions to i's sums come in the same order,
+// since no pair of the run has i as its j (j > i). The fourth lanes add
+// zero. The torque's multiply and subtract stay two roundings only because
+// the engine is compiled with -ffp-contract=off (see pair_block_body).
 IMPACT_DEM_SIMD_CLONES
 void add_block_sums(const PairBlock& b, std::size_t m, const std::size_t* which_i,
                     const std::size_t* which_j, std::size_t base, SphereSums* __restrict sums,
@@ -398,9 +400,11 @@ PairSpan range_pairs(int r, std::size_t n_pairs) {
 // The contact law over the m lanes of a block. The lanes are independent and
 // contact_force is branch-free, so this loop is vectorised; it is compiled
 // for AVX-512, AVX2 and baseline x86-64 and the loader picks the best the
-// machine has (target_clones). None of the clones contracts a * b + c into
-// a fused multiply-add (no "fma" target), so every clone rounds exactly as
-// the scalar code does and results do not depend on the machine's SIMD width.
+// machine has (target_clones). The engine is compiled with
+// -ffp-contract=off, so no clone contracts a * b + c into a fused
+// multiply-add (the AVX-512 clone could: AVX-512F has its own), and every
+// clone rounds exactly as the scalar code does: results do not depend on
+// the machine's SIMD width.
 template <bool kTsuji>
 [[gnu::always_inline]] inline void pair_block_body(PairBlock& b, std::size_t m, double kt_ratio,
                                                    double mu, double spring_dt) {
@@ -822,7 +826,7 @@ IMPACT_DEM_SIMD_CLONES
 void add_range_sums(std::size_t n, double* __restrict force, double* __restrict torque,
                     SphereSums* __restrict sums) {
   // (a vector type's lanes may be read through its element type)
-  const double* __restrict lanes = reinterpret_cast<const double*>(sums);
+  const double* lanes = reinterpret_cast<const double*>(sums);
   for (std::size_t k = 0; k < n; ++k) {
     for (int c = 0; c < 3; ++c) {
       force[3 * k + c] += lanes[8 * k + c];
