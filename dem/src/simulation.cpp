@@ -984,14 +984,6 @@ void Simulation::piston_forces_and_kick(Piston& piston, bool kick,
   }
 }
 
-// The force loops outside the step loop (evaluate_forces), run by every
-// thread of the team (see in_parallel), with the pair results written.
-// Ends without a barrier.
-void Simulation::force_loops(double spring_dt, const Piston& piston, bool kick) {
-  pair_loop(spring_dt, PairMode::kRecord, -1);
-  sphere_forces(spring_dt, model_.damping_scale(), piston, kick, nullptr, nullptr);
-}
-
 // Runs `body` (whose WorkSharing loops, barriers and single directives bind
 // to the innermost region) in one parallel region of threads_ threads, with
 // the team barriers' counts zeroed before it (no thread waits then, and the
@@ -1012,8 +1004,14 @@ void Simulation::in_parallel(Body&& body) {
   }
 }
 
+// The force loops outside the step loop, run by every thread of the team,
+// with the springs updated in place and the pair results written; then the
+// piston's force.
 void Simulation::evaluate_forces(double spring_dt, bool kick) {
-  in_parallel([&] { force_loops(spring_dt, system_.piston, kick); });
+  in_parallel([&] {
+    pair_loop(spring_dt, PairMode::kRecord, -1);
+    sphere_forces(spring_dt, model_.damping_scale(), system_.piston, kick, nullptr, nullptr);
+  });
   piston_forces_and_kick(system_.piston, kick, nullptr);
 }
 

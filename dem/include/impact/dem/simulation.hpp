@@ -220,7 +220,6 @@ class Simulation {
   template <class Body>
   void in_parallel(Body&& body);
   void evaluate_forces(double spring_dt, bool kick);
-  void force_loops(double spring_dt, const Piston& piston, bool kick);
   // What a pair loop writes besides the springs and sums: the pair results
   // (kRecord), or an undo log of the springs (kSpeculative).
   enum class PairMode { kPlain, kRecord, kSpeculative };
