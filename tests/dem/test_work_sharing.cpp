@@ -174,13 +174,10 @@ TEST(WorkSharing, MovedIsCalledWhenTheSegmentChanges) {
     WorkSharing::Segment last{n + 1, n + 1};  // none yet: the first call moves
     for (int call = 0; call < 160; ++call) {
       bool moved = false, ran = false;
-      std::size_t first = n, end = 0;
       work.for_each(
           n,
-          [&](std::size_t k) {
+          [&](std::size_t) {
             ran = true;
-            first = std::min(first, k);
-            end = std::max(end, k + 1);
             if (t == 1) std::this_thread::sleep_for(std::chrono::microseconds(100));
           },
           [&] {
